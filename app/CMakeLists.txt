@@ -1,0 +1,4 @@
+add_subdirectory(cli)
+if(FACEMAP_BUILD_GUI)
+  add_subdirectory(studio)
+endif()

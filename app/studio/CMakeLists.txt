@@ -1,0 +1,1 @@
+# facemap-studio: issue 5

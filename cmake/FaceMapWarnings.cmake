@@ -1,0 +1,13 @@
+# Every FaceMap target builds warnings-clean with -Wall -Wextra.
+add_library(facemap_warnings INTERFACE)
+target_compile_options(facemap_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+  $<$<BOOL:${FACEMAP_WARNINGS_AS_ERRORS}>:-Werror>)
+add_library(FaceMap::warnings ALIAS facemap_warnings)
+
+# Helper: a FaceMap library target with the usual settings.
+function(facemap_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE} facemap_warnings)
+endfunction()

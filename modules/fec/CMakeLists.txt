@@ -1,0 +1,1 @@
+# fec: see DESIGN.md

@@ -21,7 +21,7 @@ void addExtractCommand(CLI::App& app, CliContext& context) {
     command->add_option("-o,--output", options->output, "Expression-set JSON to write")
         ->required();
     command->add_option("--params", options->extraction.parameters,
-                        "Parameter names or globs (\"AUV*\"); default: all");
+                        "Parameter names or globs (\"AUV*\"); default: every expressive parameter");
     command
         ->add_option("--intensities", options->extraction.intensities,
                      "Fractions of each parameter's range (negative: of its negative side)")

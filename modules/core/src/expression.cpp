@@ -79,7 +79,9 @@ std::vector<int> selectParameters(const FaceModel& face, const std::vector<std::
     std::vector<bool> taken(face.parameters.size(), false);
     if (selectors.empty()) {
         for (int i = 0; i < face.parameterCount(); ++i) {
-            chosen.push_back(i);
+            if (face.parameters[static_cast<std::size_t>(i)].expressive) {
+                chosen.push_back(i);
+            }
         }
         return chosen;
     }

@@ -70,6 +70,10 @@ TEST(Extraction, SelectsByGlobAndNamesASelectorThatMatchesNothing) {
     const fm::FaceModel face = makeTinyFace();
     EXPECT_EQ(fm::selectParameters(face, {"j*"}), std::vector<int>{1});
     EXPECT_EQ(fm::selectParameters(face, {}), (std::vector<int>{0, 1}));
+    fm::FaceModel shaped = makeTinyFace();
+    shaped.parameters[0].expressive = false;  // a shape unit: only taken when named
+    EXPECT_EQ(fm::selectParameters(shaped, {}), std::vector<int>{1});
+    EXPECT_EQ(fm::selectParameters(shaped, {"lift"}), std::vector<int>{0});
     try {
         (void)fm::selectParameters(face, {"brow*"});
         FAIL() << "expected an error";

@@ -35,7 +35,8 @@ struct ExpressionSet {
 };
 
 struct ExtractionOptions {
-    // Parameter selectors: exact names or globs ("AUV*", "*brow*"); empty = all.
+    // Parameter selectors: exact names or globs ("AUV*", "*brow*"); empty = every
+    // expressive parameter.
     std::vector<std::string> parameters;
     // Fractions of the positive range (negative values: of the negative range).
     std::vector<double> intensities{0.25, 0.5, 0.75, 1.0};

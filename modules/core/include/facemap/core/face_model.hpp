@@ -22,6 +22,10 @@ struct Parameter {
     double neutral = 0.0;
     std::string group;        // "action unit", "shape unit", "muscle", "jaw", "morph target", ...
     std::string description;  // free text shown in tools
+    // Taken by default expression extraction. Shape units (face proportions) are not
+    // expressions: a face keeps them as parameters for the studio, but extraction skips
+    // them unless they are asked for by name.
+    bool expressive = true;
 };
 
 class FaceModel {

@@ -13,6 +13,10 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# The engine libraries are shared so that plugins (in-tree and out-of-tree) link the same
+# copy the executables use; executables find them through a relative RPATH.
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 set(FACEMAP_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/facemap/plugins)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
 if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/facemap)

@@ -13,6 +13,7 @@ function(facemap_plugin name)
   add_library(${name} MODULE ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE FaceMap::plugin ${ARG_LIBRARIES} facemap_warnings)
   set_target_properties(${name} PROPERTIES AUTOMOC ON
-    LIBRARY_OUTPUT_DIRECTORY ${FACEMAP_PLUGIN_OUTPUT_DIR} PREFIX "")
+    LIBRARY_OUTPUT_DIRECTORY ${FACEMAP_PLUGIN_OUTPUT_DIR} PREFIX ""
+    INSTALL_RPATH "$ORIGIN/../..")
   install(TARGETS ${name} LIBRARY DESTINATION lib/facemap/plugins)
 endfunction()

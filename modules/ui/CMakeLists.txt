@@ -2,6 +2,9 @@
 # Every .cpp under src/ belongs to the library, so helpers adding widgets touch no list here.
 file(GLOB FACEMAP_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/include/facemap/ui/*.hpp)
+if(NOT FACEMAP_UI_SOURCES)
+  return()
+endif()
 facemap_library(facemap_ui
   SOURCES ${FACEMAP_UI_SOURCES}
   PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets FaceMap::core FaceMap::pipeline

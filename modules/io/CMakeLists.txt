@@ -1,6 +1,6 @@
 # File formats: the project's JSON documents, WFM, Waters .dat, OBJ/PLY (OpenMesh),
 # glTF/FBX morph targets (assimp), CSV. No Qt.
 facemap_library(facemap_io
-  SOURCES src/files.cpp src/json_document.cpp src/documents.cpp
+  SOURCES src/files.cpp src/json_document.cpp src/documents.cpp src/wfm.cpp
   PUBLIC FaceMap::core nlohmann_json::nlohmann_json)
 add_library(FaceMap::io ALIAS facemap_io)

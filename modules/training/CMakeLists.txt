@@ -1,1 +1,7 @@
-# training: see DESIGN.md
+# PSO training (ALGORITHM.md §7): objectives, original and constrained PSO, independent
+# swarms evaluated in parallel (oneTBB), checkpoints, test functions. No Qt.
+facemap_library(facemap_training
+  SOURCES src/random.cpp src/pso.cpp src/checkpoint.cpp src/test_functions.cpp
+  PUBLIC FaceMap::core FaceMap::io
+  PRIVATE TBB::tbb)
+add_library(FaceMap::training ALIAS facemap_training)

@@ -475,7 +475,9 @@ class WfmReader {
             fail(lastLine_, "the file ends here; expected " + what);
         }
         if (header.text.empty()) {
-            fail(peek().number, "expected a '# name' comment before " + what);
+            fail(peek().number, "expected a '# name' comment before " + what + ", found data '" +
+                                    std::string(peek().body) +
+                                    "' (does the unit before have more rows than its count?)");
         }
         return header;
     }

@@ -1,1 +1,9 @@
-# fec: see DESIGN.md
+# The mapping engine (ALGORITHM.md §2-§6): fuzzy memberships, subtractive clustering, static
+# and dynamic analysis, selection, reflexive fitness, combination of regions. Eigen only.
+facemap_library(facemap_fec
+  SOURCES src/membership.cpp src/subclust.cpp src/mapping_options.cpp src/region_problem.cpp
+  PUBLIC FaceMap::core)
+# No fused multiply-add: results stay bit-identical whatever instruction set a build uses.
+# The 4-lane vectors of the kernel pass between inline functions only: their ABI is moot.
+target_compile_options(facemap_fec PRIVATE -ffp-contract=off -Wno-psabi)
+add_library(FaceMap::fec ALIAS facemap_fec)

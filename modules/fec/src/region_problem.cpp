@@ -1,0 +1,980 @@
+#include "facemap/fec/region_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "facemap/core/error.hpp"
+#include "kernel.hpp"
+#include "problem_data.hpp"
+#include "subclust_core.hpp"
+
+namespace fm::fec {
+namespace detail {
+
+// Scratch of one direction's run; sized on first use, reused afterwards.
+struct DirectionBuffers {
+    std::vector<double> weighted;        // (Sa + Sb) x 17 row-major: the v_i of both faces
+    std::vector<double> clusterColumns;  // 17 x padded S of the clustered face
+    std::vector<double> potential;       // padded
+    std::vector<int> centres;            // rows of the clustered face
+    std::vector<double> distance;        // (Sa + Sb) x C
+    std::vector<double> weightsA;        // W_a, Sa x C
+    std::vector<double> weightsB;        // W_b, Sb x C
+    std::vector<double> dynamicA;        // Ea x stride: WDYNa, direction block then distance
+    std::vector<double> dynamicB;        // Eb x stride
+    std::vector<double> massDirectionA;  // sum of the direction block, per expression
+    std::vector<double> massTotalA;      // sum of every entry
+    std::vector<double> massDirectionB;
+    std::vector<double> pointColumns;  // EPTS: A column then M column, padded
+    std::vector<double> added;         // A_added per row
+    std::vector<unsigned char> passed;
+    std::vector<double> pointPotential;
+    std::vector<int> pointCentres;
+    std::vector<int> cluster;  // dynamic cluster of each EPTS row
+};
+
+struct WorkspaceBuffers {
+    DirectionBuffers direction;
+    std::vector<int> forwardTable;
+    std::vector<int> backwardTable;
+    std::vector<unsigned char> needed;
+};
+
+namespace {
+
+constexpr int kMovementOffset = kStaticFunctions;
+
+template <typename T>
+void sizeTo(std::vector<T>& buffer, std::size_t size) {
+    if (buffer.size() < size) {
+        buffer.resize(size);
+    }
+}
+
+std::string faceLabel(const ExpressionSet& set, const char* role) {
+    return set.faceName.empty() ? std::string(role) + " face" : "face '" + set.faceName + "'";
+}
+
+FaceData buildFace(const ExpressionSet& set, const Region& region, const NoiseOptions& noise,
+                   const MappingOptions& options, const char* role) {
+    const std::string face = faceLabel(set, role);
+    const std::string origin = set.faceName.empty() ? std::string(role) : set.faceName;
+    set.validate(origin);
+    const int vertexTotal = set.vertexCount();
+    const std::string regionText = "region '" + region.name + "' of " + face;
+    if (region.vertices.empty()) {
+        throw Error::atField(origin, "regions/" + region.name, regionText + " has no vertices");
+    }
+    for (int id : region.vertices) {
+        if (id < 0 || id >= vertexTotal) {
+            throw Error::atField(origin, "regions/" + region.name + "/vertices",
+                                 regionText + " names vertex " + std::to_string(id) +
+                                     ", but the face has " + std::to_string(vertexTotal) +
+                                     " vertices");
+        }
+    }
+    if (set.size() == 0) {
+        throw Error::atField(origin, "expressions", face + " has no expressions");
+    }
+    std::vector<int> labelled = region.vertices;
+    std::sort(labelled.begin(), labelled.end());
+    labelled.erase(std::unique(labelled.begin(), labelled.end()), labelled.end());
+
+    const Positions& neutral = set.neutral;
+    auto planar = [&](const Expression& e, int v) {
+        return std::hypot(e.positions(v, 0) - neutral(v, 0), e.positions(v, 1) - neutral(v, 1));
+    };
+
+    // Noise threshold tau (§1), per face and region.
+    double largest = 0.0;
+    for (const Expression& e : set.expressions) {
+        for (int v : labelled) {
+            largest = std::max(largest, planar(e, v));
+        }
+    }
+    const Eigen::Vector3d low = neutral.colwise().minCoeff();
+    const Eigen::Vector3d high = neutral.colwise().maxCoeff();
+    const double floor = noise.absoluteFloor > 0.0
+                             ? noise.absoluteFloor
+                             : noise.floorRelativeToDiagonal * (high - low).norm();
+    const double tau = std::max(noise.relative * largest, floor);
+
+    // Active vertices, in a canonical order (neutral position, then id) so that renumbering
+    // a face's vertices changes nothing, not even the order of floating-point sums.
+    std::vector<int> active;
+    for (int v : labelled) {
+        for (const Expression& e : set.expressions) {
+            if (planar(e, v) > tau) {
+                active.push_back(v);
+                break;
+            }
+        }
+    }
+    if (active.empty()) {
+        std::ostringstream message;
+        message << "no vertex of " << regionText << " moves more than the noise threshold " << tau
+                << " (2D) in any of its " << set.size() << " expressions";
+        throw Error::atField(origin, "regions/" + region.name, message.str());
+    }
+    std::sort(active.begin(), active.end(), [&](int p, int q) {
+        for (int k = 0; k < 3; ++k) {
+            if (neutral(p, k) != neutral(q, k)) {
+                return neutral(p, k) < neutral(q, k);
+            }
+        }
+        return p < q;
+    });
+
+    FaceData data;
+    data.summary.faceName = set.faceName;
+    data.summary.regionName = region.name;
+    data.summary.labelledVertices = static_cast<int>(labelled.size());
+    data.summary.activeVertices = active;
+    data.summary.noiseThreshold = tau;
+    data.parameterNames = set.parameterNames;
+    for (int e = 0; e < set.size(); ++e) {
+        const Expression& expression = set.expressions[static_cast<std::size_t>(e)];
+        for (int v : active) {
+            if (planar(expression, v) > tau) {
+                data.summary.expressions.push_back(e);
+                data.summary.expressionLabels.push_back(set.label(e));
+                data.parameters.push_back(expression.parameters);
+                break;
+            }
+        }
+    }
+    const int S = static_cast<int>(active.size());
+    const int E = static_cast<int>(data.summary.expressions.size());
+    data.vertexCount = S;
+    data.expressionCount = E;
+
+    // Largest 2D displacement per vertex and over the region, over the list.
+    std::vector<double> vertexMax(static_cast<std::size_t>(S), 0.0);
+    double regionMax = 0.0;
+    for (int j = 0; j < E; ++j) {
+        const Expression& e = set.expressions[static_cast<std::size_t>(
+            data.summary.expressions[static_cast<std::size_t>(j)])];
+        for (int i = 0; i < S; ++i) {
+            const double m = planar(e, active[static_cast<std::size_t>(i)]);
+            vertexMax[static_cast<std::size_t>(i)] =
+                std::max(vertexMax[static_cast<std::size_t>(i)], m);
+            regionMax = std::max(regionMax, m);
+        }
+    }
+
+    // Static memberships on positions normalised over the active vertices.
+    double minX = neutral(active[0], 0);
+    double maxX = minX;
+    double minY = neutral(active[0], 1);
+    double maxY = minY;
+    for (int v : active) {
+        minX = std::min(minX, neutral(v, 0));
+        maxX = std::max(maxX, neutral(v, 0));
+        minY = std::min(minY, neutral(v, 1));
+        maxY = std::max(maxY, neutral(v, 1));
+    }
+    data.descriptors.assign(static_cast<std::size_t>(S) * kMembershipFunctions, 0.0);
+    for (int i = 0; i < S; ++i) {
+        const int v = active[static_cast<std::size_t>(i)];
+        const double u = normaliseToUnitRange(neutral(v, 0), minX, maxX);
+        const double w = normaliseToUnitRange(neutral(v, 1), minY, maxY);
+        staticMemberships(
+            u, w, options.memberships,
+            data.descriptors.data() + static_cast<std::ptrdiff_t>(i) * kMembershipFunctions);
+    }
+
+    // Movement memberships of every listed expression; their union (max) completes s_i.
+    data.movement.assign(static_cast<std::size_t>(E) * S * kMovementFunctions, 0.0);
+    data.nonZeroStart.push_back(0);
+    for (int j = 0; j < E; ++j) {
+        const Expression& e = set.expressions[static_cast<std::size_t>(
+            data.summary.expressions[static_cast<std::size_t>(j)])];
+        for (int i = 0; i < S; ++i) {
+            const int v = active[static_cast<std::size_t>(i)];
+            const double dx = e.positions(v, 0) - neutral(v, 0);
+            const double dy = e.positions(v, 1) - neutral(v, 1);
+            const double magnitude = std::hypot(dx, dy);
+            const double scale = options.distanceNormalisation == DistanceNormalisation::Vertex
+                                     ? vertexMax[static_cast<std::size_t>(i)]
+                                     : regionMax;
+            double* out = data.movement.data() +
+                          (static_cast<std::ptrdiff_t>(j) * S + i) * kMovementFunctions;
+            movementMemberships(dx, dy, magnitude / scale, magnitude > tau, options.memberships,
+                                out);
+            double* s =
+                data.descriptors.data() + static_cast<std::ptrdiff_t>(i) * kMembershipFunctions;
+            for (int k = 0; k < kMovementFunctions; ++k) {
+                s[kMovementOffset + k] = std::max(s[kMovementOffset + k], out[k]);
+                if (out[k] != 0.0) {
+                    data.nonZeroVertex.push_back(i);
+                    data.nonZeroColumn.push_back(k);
+                    data.nonZeroValue.push_back(out[k]);
+                }
+            }
+        }
+        data.nonZeroStart.push_back(static_cast<int>(data.nonZeroValue.size()));
+    }
+    return data;
+}
+
+void buildReconstructionErrors(ProblemData& data, const ExpressionSet& source) {
+    const FaceData& face = data.source;
+    const int S = face.vertexCount;
+    const int E = face.expressionCount;
+    data.sourceDisplacement.assign(static_cast<std::size_t>(E) * S * 3, 0.0);
+    data.sourceMaxDisplacement.assign(static_cast<std::size_t>(S), 0.0);
+    for (int j = 0; j < E; ++j) {
+        const Expression& e = source.expressions[static_cast<std::size_t>(
+            face.summary.expressions[static_cast<std::size_t>(j)])];
+        for (int i = 0; i < S; ++i) {
+            const int v = face.summary.activeVertices[static_cast<std::size_t>(i)];
+            double* d =
+                data.sourceDisplacement.data() + (static_cast<std::ptrdiff_t>(j) * S + i) * 3;
+            for (int k = 0; k < 3; ++k) {
+                d[k] = e.positions(v, k) - source.neutral(v, k);
+            }
+            data.sourceMaxDisplacement[static_cast<std::size_t>(i)] =
+                std::max(data.sourceMaxDisplacement[static_cast<std::size_t>(i)],
+                         std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+        }
+    }
+    data.reconstructionError.assign(static_cast<std::size_t>(E) * E, 0.0);
+    data.neutralError.assign(static_cast<std::size_t>(E), 0.0);
+    for (int j = 0; j < E; ++j) {
+        for (int k = 0; k < E; ++k) {
+            double sum = 0.0;
+            for (int i = 0; i < S; ++i) {
+                const double* o =
+                    data.sourceDisplacement.data() + (static_cast<std::ptrdiff_t>(j) * S + i) * 3;
+                const double* r =
+                    data.sourceDisplacement.data() + (static_cast<std::ptrdiff_t>(k) * S + i) * 3;
+                const double dx = r[0] - o[0];
+                const double dy = r[1] - o[1];
+                const double dz = r[2] - o[2];
+                sum += std::sqrt(dx * dx + dy * dy + dz * dz) /
+                       data.sourceMaxDisplacement[static_cast<std::size_t>(i)];
+            }
+            data.reconstructionError[static_cast<std::size_t>(j) * E + k] = sum;
+        }
+        double sum = 0.0;
+        for (int i = 0; i < S; ++i) {
+            const double* o =
+                data.sourceDisplacement.data() + (static_cast<std::ptrdiff_t>(j) * S + i) * 3;
+            sum += std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) /
+                   data.sourceMaxDisplacement[static_cast<std::size_t>(i)];
+        }
+        data.neutralError[static_cast<std::size_t>(j)] = sum;
+    }
+}
+
+// Rounds up to whole Double4 lanes.
+inline int padded(int n) {
+    return paddedCount(n);
+}
+
+struct Geometry {
+    double inverse[kMembershipFunctions];
+    double inverseSquash[kMembershipFunctions];
+    int exact[kMembershipFunctions];
+    ClusterGeometry view;
+};
+
+// The geometry of a scalar radius (negative evaluated as 0, §7).
+void scalarGeometry(Geometry& g, int dims, double radius, double squash) {
+    const double r = radius > 0.0 ? radius : 0.0;
+    const double ir = 1.0 / r;
+    const double irs = 1.0 / (squash * r);
+    const bool exact = r == 0.0 || !std::isfinite(ir) || !std::isfinite(irs);
+    for (int k = 0; k < dims; ++k) {
+        g.inverse[k] = exact ? 0.0 : ir;
+        g.inverseSquash[k] = exact ? 0.0 : irs;
+        g.exact[k] = k;
+    }
+    g.view.dims = dims;
+    g.view.inverseRadius = g.inverse;
+    g.view.inverseSquashRadius = g.inverseSquash;
+    g.view.exactDims = g.exact;
+    g.view.exactCount = exact ? dims : 0;
+}
+
+inline double horizontalSum(Double4 v) {
+    return (v[0] + v[1]) + (v[2] + v[3]);
+}
+
+// Lexicographic (first, second, index) comparison: is row p before row q?
+inline bool before(double p1, double p2, int p, double q1, double q2, int q) {
+    if (p1 != q1) {
+        return p1 < q1;
+    }
+    if (p2 != q2) {
+        return p2 < q2;
+    }
+    return p < q;
+}
+
+struct DirectionContext {
+    const ProblemData& data;
+    const FaceData& a;  // the direction's source
+    const FaceData& b;  // the direction's target
+    const DirectionParameters& parameters;
+};
+
+// §3: weights, static clustering, W_a and W_b. Returns C.
+int staticAnalysis(const DirectionContext& ctx, DirectionBuffers& buf,
+                   DirectionExplanation* explain) {
+    const int Sa = ctx.a.vertexCount;
+    const int Sb = ctx.b.vertexCount;
+    const int rows = Sa + Sb;
+    const std::array<double, kMembershipFunctions> w = ctx.parameters.expandedWeights();
+    sizeTo(buf.weighted, static_cast<std::size_t>(rows) * kMembershipFunctions);
+    for (int i = 0; i < rows; ++i) {
+        const double* s = i < Sa ? ctx.a.descriptors.data() +
+                                       static_cast<std::ptrdiff_t>(i) * kMembershipFunctions
+                                 : ctx.b.descriptors.data() +
+                                       static_cast<std::ptrdiff_t>(i - Sa) * kMembershipFunctions;
+        double* v = buf.weighted.data() + static_cast<std::ptrdiff_t>(i) * kMembershipFunctions;
+        for (int k = 0; k < kMembershipFunctions; ++k) {
+            v[k] = s[k] * w[static_cast<std::size_t>(k)];
+        }
+    }
+    // Cluster the face with more active vertices, the target's when equal.
+    const bool clusterTarget = Sb >= Sa;
+    const int first = clusterTarget ? Sa : 0;
+    const int n = clusterTarget ? Sb : Sa;
+    const int stride = padded(n);
+    sizeTo(buf.clusterColumns, static_cast<std::size_t>(stride) * kMembershipFunctions);
+    for (int k = 0; k < kMembershipFunctions; ++k) {
+        double* column = buf.clusterColumns.data() + static_cast<std::ptrdiff_t>(k) * stride;
+        for (int i = 0; i < n; ++i) {
+            column[i] = buf.weighted[static_cast<std::size_t>(first + i) * kMembershipFunctions +
+                                     static_cast<std::size_t>(k)];
+        }
+        for (int i = n; i < stride; ++i) {
+            column[i] = 0.0;
+        }
+    }
+    Geometry geometry;
+    scalarGeometry(geometry, kMembershipFunctions, ctx.parameters.staticRadius,
+                   ctx.data.options.clustering.squash);
+    sizeTo(buf.potential, static_cast<std::size_t>(stride));
+    if (buf.centres.capacity() < static_cast<std::size_t>(n)) {
+        buf.centres.reserve(static_cast<std::size_t>(n));
+    }
+    clusterColumns(buf.clusterColumns.data(), n, stride, geometry.view, ctx.data.options.clustering,
+                   buf.potential.data(), nullptr, buf.centres);
+    const int C = static_cast<int>(buf.centres.size());
+
+    // Distances of every row of both faces to every centre; min/max per centre over all.
+    sizeTo(buf.distance, static_cast<std::size_t>(rows) * C);
+    for (int i = 0; i < rows; ++i) {
+        const double* v =
+            buf.weighted.data() + static_cast<std::ptrdiff_t>(i) * kMembershipFunctions;
+        for (int c = 0; c < C; ++c) {
+            const double* centre =
+                buf.weighted.data() +
+                static_cast<std::ptrdiff_t>(first + buf.centres[static_cast<std::size_t>(c)]) *
+                    kMembershipFunctions;
+            double q = 0.0;
+            for (int k = 0; k < kMembershipFunctions; ++k) {
+                const double t = v[k] - centre[k];
+                q += t * t;
+            }
+            buf.distance[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)] =
+                std::sqrt(q);
+        }
+    }
+    sizeTo(buf.weightsA, static_cast<std::size_t>(Sa) * C);
+    sizeTo(buf.weightsB, static_cast<std::size_t>(Sb) * C);
+    for (int c = 0; c < C; ++c) {
+        double low = buf.distance[static_cast<std::size_t>(c)];
+        double high = low;
+        for (int i = 1; i < rows; ++i) {
+            const double d =
+                buf.distance[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)];
+            low = std::min(low, d);
+            high = std::max(high, d);
+        }
+        const double range = high - low;
+        double sumA = 0.0;
+        double sumB = 0.0;
+        for (int i = 0; i < rows; ++i) {
+            double l = 1.0;
+            if (range > 0.0) {
+                const double t =
+                    1.0 -
+                    (buf.distance[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)] -
+                     low) /
+                        range;
+                const double t2 = t * t;
+                l = t2 * t2;
+            }
+            if (i < Sa) {
+                buf.weightsA[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)] = l;
+                sumA += l;
+            } else {
+                buf.weightsB[static_cast<std::size_t>(i - Sa) * C + static_cast<std::size_t>(c)] =
+                    l;
+                sumB += l;
+            }
+        }
+        // Column-normalise within each face; a column that sums to 0 becomes uniform.
+        for (int i = 0; i < Sa; ++i) {
+            double& x = buf.weightsA[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)];
+            x = sumA > 0.0 ? x / sumA : 1.0 / Sa;
+        }
+        for (int i = 0; i < Sb; ++i) {
+            double& x = buf.weightsB[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)];
+            x = sumB > 0.0 ? x / sumB : 1.0 / Sb;
+        }
+    }
+    if (explain != nullptr) {
+        explain->sourceDescriptors =
+            Eigen::Map<const RowMatrix>(ctx.a.descriptors.data(), Sa, kMembershipFunctions);
+        explain->targetDescriptors =
+            Eigen::Map<const RowMatrix>(ctx.b.descriptors.data(), Sb, kMembershipFunctions);
+        explain->clusteredTarget = clusterTarget;
+        explain->centreRows.assign(buf.centres.begin(), buf.centres.end());
+        explain->centres.resize(C, kMembershipFunctions);
+        for (int c = 0; c < C; ++c) {
+            for (int k = 0; k < kMembershipFunctions; ++k) {
+                explain->centres(c, k) =
+                    buf.weighted[static_cast<std::size_t>(
+                                     first + buf.centres[static_cast<std::size_t>(c)]) *
+                                     kMembershipFunctions +
+                                 static_cast<std::size_t>(k)];
+            }
+        }
+        explain->sourceWeights = Eigen::Map<const RowMatrix>(buf.weightsA.data(), Sa, C);
+        explain->targetWeights = Eigen::Map<const RowMatrix>(buf.weightsB.data(), Sb, C);
+    }
+    return C;
+}
+
+// Layout of one WDYN row: the 8 direction columns (k-major: entry k * C + c), padded to whole
+// lanes, then the 3 distance columns, padded. Padding stays 0.
+struct DynamicLayout {
+    int C = 0;
+    int directionLength = 0;  // padded 8C
+    int distanceLength = 0;   // padded 3C
+    int stride = 0;
+};
+
+DynamicLayout dynamicLayout(int C) {
+    DynamicLayout layout;
+    layout.C = C;
+    layout.directionLength = padded(kDirectionFunctions * C);
+    layout.distanceLength = padded(kDistanceFunctions * C);
+    layout.stride = layout.directionLength + layout.distanceLength;
+    return layout;
+}
+
+// WDYN_e = W^T DYN_e (§4 steps 1-2), from the sparse memberships.
+void weightedDynamics(const FaceData& face, const double* weights, const DynamicLayout& layout,
+                      int expression, double* out) {
+    const int C = layout.C;
+    std::fill(out, out + layout.stride, 0.0);
+    const int begin = face.nonZeroStart[static_cast<std::size_t>(expression)];
+    const int end = face.nonZeroStart[static_cast<std::size_t>(expression) + 1];
+    for (int z = begin; z < end; ++z) {
+        const int k = face.nonZeroColumn[static_cast<std::size_t>(z)];
+        const double value = face.nonZeroValue[static_cast<std::size_t>(z)];
+        const double* w =
+            weights +
+            static_cast<std::ptrdiff_t>(face.nonZeroVertex[static_cast<std::size_t>(z)]) * C;
+        double* row = out + (k < kDirectionFunctions
+                                 ? k * C
+                                 : layout.directionLength + (k - kDirectionFunctions) * C);
+        for (int c = 0; c < C; ++c) {
+            row[c] += w[c] * value;
+        }
+    }
+}
+
+double sumOf(const double* values, int length) {
+    Double4 sum = broadcast4(0.0);
+    for (int j = 0; j < length; j += 4) {
+        sum += load4(values + j);
+    }
+    return horizontalSum(sum);
+}
+
+// §4 steps 3-7 for one source expression: returns the chosen target row or -1.
+int selectTarget(const DirectionContext& ctx, const DynamicLayout& layout, DirectionBuffers& buf,
+                 int ea, DirectionExplanation::Selection* explain) {
+    const int Nb = ctx.b.expressionCount;
+    const int C = layout.C;
+    const double Cd = static_cast<double>(C);
+    const double* rowA = buf.dynamicA.data() + static_cast<std::ptrdiff_t>(ea) * layout.stride;
+    const double massA = buf.massDirectionA[static_cast<std::size_t>(ea)];
+    const double neutralBound = buf.massTotalA[static_cast<std::size_t>(ea)] / Cd;
+    const bool angle = ctx.data.criterion == RejectionCriterion::Angle;
+    const double theta = ctx.data.options.angleThreshold;
+    const int stride = padded(Nb);
+    sizeTo(buf.pointColumns, static_cast<std::size_t>(2 * stride));
+    sizeTo(buf.added, static_cast<std::size_t>(Nb));
+    sizeTo(buf.passed, static_cast<std::size_t>(Nb));
+    double* columnA = buf.pointColumns.data();
+    double* columnM = columnA + stride;
+    const Double4 zero = broadcast4(0.0);
+    int passing = 0;
+    int bestA = -1;  // lowest (A, M, row) among passing rows
+    int bestM = -1;  // lowest (M, A, row) among passing rows
+    for (int eb = 0; eb < Nb; ++eb) {
+        const double* rowB = buf.dynamicB.data() + static_cast<std::ptrdiff_t>(eb) * layout.stride;
+        Double4 sumDirection = zero;
+        Double4 sumAdded = zero;
+        for (int j = 0; j < layout.directionLength; j += 4) {
+            const Double4 difference = load4(rowB + j) - load4(rowA + j);  // ERR = b - a
+            sumDirection += difference < zero ? -difference : difference;
+            sumAdded += difference > zero ? difference : zero;
+        }
+        Double4 sumDistance = zero;
+        for (int j = layout.directionLength; j < layout.stride; j += 4) {
+            const Double4 difference = load4(rowB + j) - load4(rowA + j);
+            sumDistance += difference < zero ? -difference : difference;
+        }
+        const double A = horizontalSum(sumDirection) / Cd;
+        const double M = horizontalSum(sumDistance) / Cd;
+        const double added = horizontalSum(sumAdded);
+        columnA[eb] = A;
+        columnM[eb] = M;
+        buf.added[static_cast<std::size_t>(eb)] = added;
+        bool pass = false;
+        if (angle) {
+            const double massB = buf.massDirectionB[static_cast<std::size_t>(eb)];
+            pass = !(added > theta * std::max(massA, massB));
+        } else {
+            pass = A + M < neutralBound;
+        }
+        buf.passed[static_cast<std::size_t>(eb)] = pass ? 1 : 0;
+        if (pass) {
+            ++passing;
+            if (bestA < 0 || before(A, M, eb, columnA[bestA], columnM[bestA], bestA)) {
+                bestA = eb;
+            }
+            if (bestM < 0 || before(M, A, eb, columnM[bestM], columnA[bestM], bestM)) {
+                bestM = eb;
+            }
+        }
+    }
+    for (int eb = Nb; eb < stride; ++eb) {
+        columnA[eb] = 0.0;
+        columnM[eb] = 0.0;
+    }
+    if (explain != nullptr) {
+        explain->errorPoints.resize(Nb, 2);
+        explain->addedMovement.resize(Nb);
+        explain->rejectionBound.resize(Nb);
+        explain->passed.assign(static_cast<std::size_t>(Nb), false);
+        for (int eb = 0; eb < Nb; ++eb) {
+            explain->errorPoints(eb, 0) = columnA[eb];
+            explain->errorPoints(eb, 1) = columnM[eb];
+            explain->addedMovement[eb] = buf.added[static_cast<std::size_t>(eb)];
+            explain->rejectionBound[eb] =
+                angle ? theta * std::max(massA, buf.massDirectionB[static_cast<std::size_t>(eb)])
+                      : neutralBound;
+            explain->passed[static_cast<std::size_t>(eb)] =
+                buf.passed[static_cast<std::size_t>(eb)] != 0;
+        }
+        explain->cluster.assign(static_cast<std::size_t>(Nb), -1);
+        explain->centreRows.clear();
+        explain->chosenRow = -1;
+    }
+    if (passing == 0) {
+        return -1;
+    }
+    if (explain == nullptr) {
+        // Without clustering when the answer cannot depend on it: the row first by (A, M)
+        // is also first by (M, A) and no other passing row has its exact (A, M). Its cluster
+        // then has the best score, and within it nothing has a lower M.
+        if (passing == 1) {
+            return bestA;
+        }
+        if (bestA == bestM) {
+            bool tie = false;
+            for (int eb = 0; eb < Nb && !tie; ++eb) {
+                tie = eb != bestA && buf.passed[static_cast<std::size_t>(eb)] != 0 &&
+                      columnA[eb] == columnA[bestA] && columnM[eb] == columnM[bestA];
+            }
+            if (!tie) {
+                return bestA;
+            }
+        }
+    }
+
+    // Subtractive clustering of the rows of EPTS (bounds none, radius r_d).
+    Geometry geometry;
+    scalarGeometry(geometry, 2, ctx.parameters.dynamicRadius, ctx.data.options.clustering.squash);
+    sizeTo(buf.pointPotential, static_cast<std::size_t>(stride));
+    if (buf.pointCentres.capacity() < static_cast<std::size_t>(Nb)) {
+        buf.pointCentres.reserve(static_cast<std::size_t>(Nb));
+    }
+    clusterColumns(buf.pointColumns.data(), Nb, stride, geometry.view, ctx.data.options.clustering,
+                   buf.pointPotential.data(), nullptr, buf.pointCentres);
+    const int centres = static_cast<int>(buf.pointCentres.size());
+    auto nearest = [&](int row) {
+        int best = 0;
+        double bestDistance = 0.0;
+        for (int c = 0; c < centres; ++c) {
+            const int centre = buf.pointCentres[static_cast<std::size_t>(c)];
+            const double dA = columnA[row] - columnA[centre];
+            const double dM = columnM[row] - columnM[centre];
+            const double distance = dA * dA + dM * dM;
+            if (c == 0 || distance < bestDistance) {
+                best = c;
+                bestDistance = distance;
+            }
+        }
+        return best;
+    };
+    // Score each surviving cluster by its best passing member (A, then M); the best cluster
+    // wins (ties: lower centre index); in it, the passing member of lowest (M, A, row).
+    int bestCluster = -1;
+    int bestClusterRow = -1;
+    sizeTo(buf.cluster, static_cast<std::size_t>(Nb));
+    int* clusterOf = buf.cluster.data();
+    for (int eb = 0; eb < Nb; ++eb) {
+        if (buf.passed[static_cast<std::size_t>(eb)] == 0) {
+            if (explain != nullptr) {
+                explain->cluster[static_cast<std::size_t>(eb)] = nearest(eb);
+            }
+            continue;
+        }
+        const int cluster = nearest(eb);
+        clusterOf[eb] = cluster;
+        if (explain != nullptr) {
+            explain->cluster[static_cast<std::size_t>(eb)] = cluster;
+        }
+        if (bestCluster < 0) {
+            bestCluster = cluster;
+            bestClusterRow = eb;
+            continue;
+        }
+        const double a1 = columnA[eb];
+        const double m1 = columnM[eb];
+        const double a0 = columnA[bestClusterRow];
+        const double m0 = columnM[bestClusterRow];
+        if (a1 < a0 || (a1 == a0 && (m1 < m0 || (m1 == m0 && cluster < bestCluster)))) {
+            bestCluster = cluster;
+            bestClusterRow = eb;
+        }
+    }
+    int chosen = -1;
+    for (int eb = 0; eb < Nb; ++eb) {
+        if (buf.passed[static_cast<std::size_t>(eb)] == 0 || clusterOf[eb] != bestCluster) {
+            continue;
+        }
+        if (chosen < 0 ||
+            before(columnM[eb], columnA[eb], eb, columnM[chosen], columnA[chosen], chosen)) {
+            chosen = eb;
+        }
+    }
+    if (explain != nullptr) {
+        explain->centreRows.assign(buf.pointCentres.begin(), buf.pointCentres.end());
+        explain->chosenRow = chosen;
+    }
+    return chosen;
+}
+
+// One direction (§3-§4): `table[ea]` = chosen target list entry or -1, for every `ea` with
+// `needed[ea]` (all when null). Returns the number of failed mappings among them.
+int runDirection(const DirectionContext& ctx, DirectionBuffers& buf, const unsigned char* needed,
+                 int* table, DirectionExplanation* explain) {
+    const int C = staticAnalysis(ctx, buf, explain);
+    const DynamicLayout layout = dynamicLayout(C);
+    const int Ea = ctx.a.expressionCount;
+    const int Eb = ctx.b.expressionCount;
+    sizeTo(buf.dynamicA, static_cast<std::size_t>(Ea) * layout.stride);
+    sizeTo(buf.dynamicB, static_cast<std::size_t>(Eb) * layout.stride);
+    sizeTo(buf.massDirectionA, static_cast<std::size_t>(Ea));
+    sizeTo(buf.massTotalA, static_cast<std::size_t>(Ea));
+    sizeTo(buf.massDirectionB, static_cast<std::size_t>(Eb));
+    for (int eb = 0; eb < Eb; ++eb) {
+        double* row = buf.dynamicB.data() + static_cast<std::ptrdiff_t>(eb) * layout.stride;
+        weightedDynamics(ctx.b, buf.weightsB.data(), layout, eb, row);
+        buf.massDirectionB[static_cast<std::size_t>(eb)] = sumOf(row, layout.directionLength);
+    }
+    if (explain != nullptr) {
+        explain->selections.assign(static_cast<std::size_t>(Ea), {});
+    }
+    int failed = 0;
+    for (int ea = 0; ea < Ea; ++ea) {
+        if (needed != nullptr && needed[ea] == 0) {
+            table[ea] = -1;
+            continue;
+        }
+        double* row = buf.dynamicA.data() + static_cast<std::ptrdiff_t>(ea) * layout.stride;
+        weightedDynamics(ctx.a, buf.weightsA.data(), layout, ea, row);
+        buf.massDirectionA[static_cast<std::size_t>(ea)] = sumOf(row, layout.directionLength);
+        buf.massTotalA[static_cast<std::size_t>(ea)] = sumOf(row, layout.stride);
+        table[ea] = selectTarget(
+            ctx, layout, buf, ea,
+            explain != nullptr ? &explain->selections[static_cast<std::size_t>(ea)] : nullptr);
+        if (table[ea] < 0) {
+            ++failed;
+        }
+    }
+    return failed;
+}
+
+struct Reflexive {
+    int m1 = 0;
+    int m2 = 0;
+    int restored = 0;
+    double fitMap = 0.0;
+    double fitness = 0.0;
+    double fitRestored = 0.0;
+    double fitLost = 0.0;
+};
+
+// §6 from both tables. `backward` needs entries only for the targets `forward` reaches.
+Reflexive reflexiveFitness(const ProblemData& data, const int* forward, const int* backward,
+                           std::vector<unsigned char>& seen) {
+    const int E = data.source.expressionCount;
+    const int Eb = data.target.expressionCount;
+    const int S = data.source.vertexCount;
+    Reflexive r;
+    r.m1 = E;
+    seen.assign(static_cast<std::size_t>(Eb), 0);
+    double error = 0.0;
+    int counted = 0;
+    const bool skip = data.options.fitMapFailed == FailedMappingCost::Skip;
+    for (int j = 0; j < E; ++j) {
+        const int f = forward[j];
+        int reconstruction = -1;
+        if (f >= 0) {
+            if (seen[static_cast<std::size_t>(f)] == 0) {
+                seen[static_cast<std::size_t>(f)] = 1;
+                ++r.m2;
+            }
+            reconstruction = backward[f];
+        }
+        if (reconstruction == j) {
+            ++r.restored;
+        }
+        if (reconstruction >= 0) {
+            error += data.reconstructionError[static_cast<std::size_t>(j) * E +
+                                              static_cast<std::size_t>(reconstruction)];
+            ++counted;
+        } else if (!skip) {
+            error += data.neutralError[static_cast<std::size_t>(j)];
+            ++counted;
+        }
+    }
+    r.fitMap = counted > 0 ? error / (static_cast<double>(S) * counted) : 0.0;
+    const double m1 = static_cast<double>(r.m1);
+    r.fitRestored = (m1 - r.restored) / m1;
+    r.fitLost = (m1 - r.m2) / m1;
+    r.fitness = r.fitMap + r.fitRestored + 2.0 * r.fitLost;
+    return r;
+}
+
+void checkPosition(std::span<const double> position) {
+    if (position.size() != static_cast<std::size_t>(kPositionDimensions)) {
+        throw Error::atField("mapping run", "position",
+                             "has " + std::to_string(position.size()) + " values, needs " +
+                                 std::to_string(kPositionDimensions));
+    }
+    for (std::size_t k = 0; k < position.size(); ++k) {
+        if (!std::isfinite(position[k])) {
+            throw Error::atField("mapping run", "position[" + std::to_string(k) + "]",
+                                 "is not a finite number");
+        }
+    }
+}
+
+DirectionParameters halfOf(std::span<const double> position, int half) {
+    DirectionParameters p;
+    const double* in = position.data() + half * kDirectionDimensions;
+    for (int k = 0; k < kWeightCount; ++k) {
+        p.weights[static_cast<std::size_t>(k)] = in[k];
+    }
+    p.staticRadius = in[kStaticRadiusIndex];
+    p.dynamicRadius = in[kDynamicRadiusIndex];
+    return p;
+}
+
+}  // namespace
+}  // namespace detail
+
+Workspace::Workspace() : buffers_(std::make_unique<detail::WorkspaceBuffers>()) {}
+Workspace::~Workspace() = default;
+Workspace::Workspace(Workspace&&) noexcept = default;
+Workspace& Workspace::operator=(Workspace&&) noexcept = default;
+
+RegionProblem::RegionProblem(const ExpressionSet& source, const Region& sourceRegion,
+                             const ExpressionSet& target, const Region& targetRegion,
+                             MappingOptions options) {
+    options.validate();
+    if (!(options.clustering.reject < 1.0)) {
+        throw Error::atField("mapping options", "clustering.reject",
+                             "must be below 1, or a clustering could find no centre at all");
+    }
+    auto data = std::make_shared<detail::ProblemData>();
+    data->region = sourceRegion.name.empty() ? targetRegion.name : sourceRegion.name;
+    data->criterion = options.criterionFor(data->region);
+    data->source = detail::buildFace(source, sourceRegion, options.sourceNoise, options, "source");
+    data->target = detail::buildFace(target, targetRegion, options.targetNoise, options, "target");
+    data->options = std::move(options);
+    detail::buildReconstructionErrors(*data, source);
+    data_ = std::move(data);
+}
+
+RegionProblem::~RegionProblem() = default;
+RegionProblem::RegionProblem(const RegionProblem&) = default;
+RegionProblem& RegionProblem::operator=(const RegionProblem&) = default;
+RegionProblem::RegionProblem(RegionProblem&&) noexcept = default;
+RegionProblem& RegionProblem::operator=(RegionProblem&&) noexcept = default;
+
+double RegionProblem::fitness(std::span<const double> position, Workspace& scratch) const {
+    detail::checkPosition(position);
+    const detail::ProblemData& data = *data_;
+    detail::WorkspaceBuffers& ws = *scratch.buffers_;
+    const DirectionParameters forwardParameters = detail::halfOf(position, 0);
+    const DirectionParameters backwardParameters = detail::halfOf(position, 1);
+    const int Ea = data.source.expressionCount;
+    const int Eb = data.target.expressionCount;
+    detail::sizeTo(ws.forwardTable, static_cast<std::size_t>(Ea));
+    detail::sizeTo(ws.backwardTable, static_cast<std::size_t>(Eb));
+    detail::sizeTo(ws.needed, static_cast<std::size_t>(Eb));
+    const detail::DirectionContext forward{data, data.source, data.target, forwardParameters};
+    detail::runDirection(forward, ws.direction, nullptr, ws.forwardTable.data(), nullptr);
+    // Only the targets the forward mapping reaches need a backward mapping for the fitness.
+    std::fill(ws.needed.begin(), ws.needed.begin() + Eb, 0);
+    for (int j = 0; j < Ea; ++j) {
+        if (ws.forwardTable[static_cast<std::size_t>(j)] >= 0) {
+            ws.needed[static_cast<std::size_t>(ws.forwardTable[static_cast<std::size_t>(j)])] = 1;
+        }
+    }
+    const detail::DirectionContext backward{data, data.target, data.source, backwardParameters};
+    detail::runDirection(backward, ws.direction, ws.needed.data(), ws.backwardTable.data(),
+                         nullptr);
+    return detail::reflexiveFitness(data, ws.forwardTable.data(), ws.backwardTable.data(),
+                                    ws.needed)
+        .fitness;
+}
+
+RegionEvaluation RegionProblem::evaluate(std::span<const double> position, bool explain) const {
+    Workspace scratch;
+    return evaluate(position, scratch, explain);
+}
+
+RegionEvaluation RegionProblem::evaluate(std::span<const double> position, Workspace& scratch,
+                                         bool explain) const {
+    detail::checkPosition(position);
+    const detail::ProblemData& data = *data_;
+    detail::WorkspaceBuffers& ws = *scratch.buffers_;
+    const DirectionParameters forwardParameters = detail::halfOf(position, 0);
+    const DirectionParameters backwardParameters = detail::halfOf(position, 1);
+    const int Ea = data.source.expressionCount;
+    const int Eb = data.target.expressionCount;
+    RegionEvaluation result;
+    result.forward.target.assign(static_cast<std::size_t>(Ea), -1);
+    result.backward.target.assign(static_cast<std::size_t>(Eb), -1);
+    if (explain) {
+        result.forwardExplanation.emplace();
+        result.backwardExplanation.emplace();
+    }
+    const detail::DirectionContext forward{data, data.source, data.target, forwardParameters};
+    result.forward.failed =
+        detail::runDirection(forward, ws.direction, nullptr, result.forward.target.data(),
+                             explain ? &*result.forwardExplanation : nullptr);
+    const detail::DirectionContext backward{data, data.target, data.source, backwardParameters};
+    result.backward.failed =
+        detail::runDirection(backward, ws.direction, nullptr, result.backward.target.data(),
+                             explain ? &*result.backwardExplanation : nullptr);
+
+    const detail::Reflexive r = detail::reflexiveFitness(data, result.forward.target.data(),
+                                                         result.backward.target.data(), ws.needed);
+    FitnessParts& parts = result.parts;
+    parts.fitness = r.fitness;
+    parts.fitMap = r.fitMap;
+    parts.fitRestored = r.fitRestored;
+    parts.fitLost = r.fitLost;
+    parts.m1 = r.m1;
+    parts.m2 = r.m2;
+    parts.nRestored = r.restored;
+    parts.nEb = Eb;
+    parts.fitLostLowerBound =
+        Ea > Eb ? static_cast<double>(Ea - Eb) / static_cast<double>(Ea) : 0.0;
+    parts.failedForward = result.forward.failed;
+    parts.failedBackward = result.backward.failed;
+
+    // Per-vertex errors (§6) for the statistics and the colouring.
+    const int S = data.source.vertexCount;
+    result.reconstructed.assign(static_cast<std::size_t>(Ea), -1);
+    result.vertexError.assign(static_cast<std::size_t>(S), 0.0);
+    const bool skip = data.options.fitMapFailed == FailedMappingCost::Skip;
+    int counted = 0;
+    for (int j = 0; j < Ea; ++j) {
+        const int f = result.forward.target[static_cast<std::size_t>(j)];
+        const int g = f >= 0 ? result.backward.target[static_cast<std::size_t>(f)] : -1;
+        result.reconstructed[static_cast<std::size_t>(j)] = g;
+        if (g < 0 && skip) {
+            continue;
+        }
+        ++counted;
+        for (int i = 0; i < S; ++i) {
+            const double* o =
+                data.sourceDisplacement.data() + (static_cast<std::ptrdiff_t>(j) * S + i) * 3;
+            double dx = -o[0];
+            double dy = -o[1];
+            double dz = -o[2];
+            if (g >= 0) {
+                const double* x =
+                    data.sourceDisplacement.data() + (static_cast<std::ptrdiff_t>(g) * S + i) * 3;
+                dx += x[0];
+                dy += x[1];
+                dz += x[2];
+            }
+            result.vertexError[static_cast<std::size_t>(i)] +=
+                std::sqrt(dx * dx + dy * dy + dz * dz) /
+                data.sourceMaxDisplacement[static_cast<std::size_t>(i)];
+        }
+    }
+    double mean = 0.0;
+    for (double& e : result.vertexError) {
+        e = counted > 0 ? e / counted : 0.0;
+        mean += e;
+    }
+    mean /= S;
+    double squares = 0.0;
+    for (double e : result.vertexError) {
+        squares += (e - mean) * (e - mean);
+    }
+    parts.vertexErrorMean = mean;
+    parts.vertexErrorStd = S > 1 ? std::sqrt(squares / (S - 1)) : 0.0;
+    return result;
+}
+
+const std::string& RegionProblem::regionName() const {
+    return data_->region;
+}
+RejectionCriterion RegionProblem::criterion() const {
+    return data_->criterion;
+}
+const MappingOptions& RegionProblem::options() const {
+    return data_->options;
+}
+const FaceRegionSummary& RegionProblem::source() const {
+    return data_->source.summary;
+}
+const FaceRegionSummary& RegionProblem::target() const {
+    return data_->target.summary;
+}
+const std::vector<std::string>& RegionProblem::sourceParameterNames() const {
+    return data_->source.parameterNames;
+}
+const std::vector<std::string>& RegionProblem::targetParameterNames() const {
+    return data_->target.parameterNames;
+}
+const Eigen::VectorXd& RegionProblem::sourceParameters(int listEntry) const {
+    return data_->source.parameters.at(static_cast<std::size_t>(listEntry));
+}
+const Eigen::VectorXd& RegionProblem::targetParameters(int listEntry) const {
+    return data_->target.parameters.at(static_cast<std::size_t>(listEntry));
+}
+
+}  // namespace fm::fec

@@ -4,3 +4,4 @@ facemap_library(facemap_io
   SOURCES src/files.cpp src/json_document.cpp src/documents.cpp src/wfm.cpp
   PUBLIC FaceMap::core nlohmann_json::nlohmann_json)
 add_library(FaceMap::io ALIAS facemap_io)
+target_sources(facemap_io PRIVATE src/waters.cpp)

@@ -14,7 +14,7 @@
 namespace fm {
 
 class Deformer {
-public:
+  public:
     virtual ~Deformer() = default;
     [[nodiscard]] virtual std::string kind() const = 0;
     // Indices into the face's parameter list that this deformer reads.
@@ -32,7 +32,7 @@ struct VertexOffset {
 
 // Blendshape / CANDIDE unit: displacement = value * offset for each listed vertex.
 class LinearShapeDeformer final : public Deformer {
-public:
+  public:
     LinearShapeDeformer(int parameter, std::vector<VertexOffset> offsets);
     [[nodiscard]] std::string kind() const override { return "linear-shape"; }
     [[nodiscard]] std::vector<int> parameters() const override { return {parameter_}; }
@@ -41,15 +41,16 @@ public:
     [[nodiscard]] const std::vector<VertexOffset>& offsets() const { return offsets_; }
     [[nodiscard]] int parameter() const { return parameter_; }
 
-private:
+  private:
     int parameter_;
     std::vector<VertexOffset> offsets_;
 };
 
 // Waters' linear muscle (SIGGRAPH 1987; Parke & Waters, Computer Facial Animation).
-// The muscle runs from its skin insertion to its bone attachment; vertices inside the
-// cone of half-angle `zoneAngleDegrees` around the axis at the attachment, and closer than
-// `fallEnd` to the attachment, are pulled towards the attachment.
+// The muscle runs from its skin insertion to its bone attachment. Its zone of influence is
+// the cone of half-angle `zoneAngleDegrees` around the axis attachment -> insertion, with its
+// apex at the attachment, cut off at distance `fallEnd` from the attachment. Vertices in the
+// zone are pulled towards the attachment; the two variants differ in how much.
 struct WatersMuscleShape {
     std::string name;
     Eigen::Vector3d insertion = Eigen::Vector3d::Zero();   // first point in muscle.dat
@@ -60,17 +61,36 @@ struct WatersMuscleShape {
     double clamp = 1.0;  // kept from the file; unused by Waters' own program
 };
 
+// Notation for both variants: A attachment, I insertion, L = |I - A| the muscle's length,
+// P a vertex, D = |P - A|, theta the angle between P - A and I - A, Omega the zone angle,
+// Rs = fallStart, Rf = fallEnd, v the contraction (parameter value).
 enum class WatersVariant {
-    // Waters' SimpleFace program, for which the data were tuned: the pull grows with the
-    // distance from the attachment and fades to 0 at the zone's edge (default).
+    // Default. The variant Waters' SimpleFace data were tuned for, in FaceMap's own
+    // formulation: a muscle fixed at the bone that shortens uniformly moves the skin over it
+    // in proportion to the distance from the bone, so the insertion end moves most.
+    //   displacement = v * kSimpleFaceShortening * a(theta) * g(D) * (A - P) / D
+    //   a(theta) = cos(theta / Omega * pi/2)            (1 on the axis, 0 at the cone's edge)
+    //   g(D) = D * sin(D / Rs * pi/2)                   for D < Rs  (released from the bone)
+    //        = D                                         for Rs <= D <= L (uniform shortening)
+    //        = L * cos((D - L) / (Rf - L) * pi/2)        for L < D < Rf (dragged, fading out)
+    //        = 0                                         outside the zone
+    // (If the zone ends before the insertion, Rf <= L, the plateau ends at Rs instead of L.)
+    // At v = 1 a vertex on the axis at the insertion moves by kSimpleFaceShortening * L, and
+    // no vertex moves by more than that fraction of its distance to the bone, so none passes
+    // the attachment. Why the default: rendered at full contraction the zygomatic major lifts
+    // the mouth corner towards the cheekbone (a smile) and the frontalis lifts the brow,
+    // whereas the published form, with muscle.dat's small fallStart (0.1 .. 0.5), moves the
+    // skin next to the bone by about one unit and the mouth corner by only about 0.24.
     SimpleFace,
-    // The 1987 formula as published: radial fall-off rising to 1 at fallStart and back to 0
-    // at fallEnd, times the cosine of the angle to the axis.
+    // The 1987 formula as published: unit pull towards the attachment, times cos(theta),
+    // times a radial fall-off rising to 1 at Rs and back to 0 at Rf:
+    //   displacement = v * cos(theta) * r(D) * (A - P) / D
+    //   r(D) = cos((1 - D / Rs) * pi/2) for D < Rs, cos((D - Rs) / (Rf - Rs) * pi/2) up to Rf.
     Published1987,
 };
 
 class WatersMuscleDeformer final : public Deformer {
-public:
+  public:
     WatersMuscleDeformer(int parameter, WatersMuscleShape shape,
                          WatersVariant variant = WatersVariant::SimpleFace);
     [[nodiscard]] std::string kind() const override { return "waters-linear-muscle"; }
@@ -78,12 +98,13 @@ public:
     void accumulate(const Positions& neutral, const Eigen::VectorXd& values,
                     Positions& displacement) const override;
     // Displacement of one point at contraction `value` (exposed for hand-computed tests).
-    [[nodiscard]] Eigen::Vector3d displacementOf(const Eigen::Vector3d& point,
-                                                 double value) const;
+    [[nodiscard]] Eigen::Vector3d displacementOf(const Eigen::Vector3d& point, double value) const;
     [[nodiscard]] const WatersMuscleShape& shape() const { return shape_; }
     [[nodiscard]] WatersVariant variant() const { return variant_; }
+    // SimpleFace: the fraction by which full contraction (v = 1) shortens the muscle.
+    static constexpr double kSimpleFaceShortening = 0.25;
 
-private:
+  private:
     int parameter_;
     WatersMuscleShape shape_;
     WatersVariant variant_;
@@ -92,7 +113,7 @@ private:
 // Rigid rotation about an axis, blended per vertex by a weight in [0, 1].
 // value 1 rotates a weight-1 vertex by `maxAngleRadians` (positive opens a jaw).
 class JawRotationDeformer final : public Deformer {
-public:
+  public:
     JawRotationDeformer(int parameter, Eigen::Vector3d pivot, Eigen::Vector3d axis,
                         double maxAngleRadians, std::vector<double> weights);
     [[nodiscard]] std::string kind() const override { return "jaw-rotation"; }
@@ -101,7 +122,7 @@ public:
                     Positions& displacement) const override;
     [[nodiscard]] const std::vector<double>& weights() const { return weights_; }
 
-private:
+  private:
     int parameter_;
     Eigen::Vector3d pivot_;
     Eigen::Vector3d axis_;

@@ -1,0 +1,31 @@
+#pragma once
+// Consistent triangle winding and vertex normals for face meshes whose files mix windings
+// (CANDIDE-3 does). Averaging normals of oppositely wound neighbours cancels them out and
+// leaves dark blotches, so each connected patch is first made consistent.
+
+#include <vector>
+
+#include "facemap/core/mesh.hpp"
+
+namespace fm::render {
+
+struct OrientedTriangles {
+    std::vector<Triangle> triangles;  // same triangles and order, some with two corners swapped
+    int flipped = 0;                  // how many were swapped
+    int components = 0;               // edge-connected patches
+    int nonManifoldEdges = 0;         // edges shared by more than two triangles (not crossed)
+    int conflicts = 0;                // manifold edges left inconsistent (non-orientable patch)
+};
+
+// Makes the winding consistent across every manifold edge (an edge of exactly two triangles),
+// patch by patch. Each patch keeps the orientation most of its triangles had in the file, so a
+// consistently wound mesh comes back unchanged. Degenerate triangles are kept as they are.
+[[nodiscard]] OrientedTriangles orientTriangles(const std::vector<Triangle>& triangles,
+                                                int vertexCount);
+
+// Area-weighted vertex normals (unit length). Vertices that no triangle uses, or whose
+// triangles have no area, get +Z (towards the viewer).
+[[nodiscard]] Positions vertexNormals(const Positions& positions,
+                                      const std::vector<Triangle>& triangles);
+
+}  // namespace fm::render

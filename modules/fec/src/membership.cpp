@@ -74,6 +74,16 @@ double normaliseToUnitRange(double value, double minimum, double maximum) noexce
     return 2.0 * (value - minimum) / (maximum - minimum) - 1.0;
 }
 
+double quantiseUnit(double value) noexcept {
+    constexpr double kQuantum = 0x1p-32;
+    return std::nearbyint(value / kQuantum) * kQuantum;
+}
+
+double quantiseDegrees(double degrees) noexcept {
+    constexpr double kQuantum = 0x1p-28;
+    return std::nearbyint(degrees / kQuantum) * kQuantum;
+}
+
 void staticMemberships(double u, double w, const MembershipOptions& options,
                        double out[kStaticFunctions]) noexcept {
     out[0] = options.left(u);
@@ -94,7 +104,7 @@ void movementMemberships(double dx, double dy, double distance, bool moves,
         return;
     }
     constexpr double kDegreesPerRadian = 57.295779513082320876798154814105;
-    const double degrees = std::atan2(dy, dx) * kDegreesPerRadian;
+    const double degrees = quantiseDegrees(std::atan2(dy, dx) * kDegreesPerRadian);
     for (int k = 0; k < kDirectionFunctions; ++k) {
         out[k] =
             directionMembership(degrees, kDirectionCentres[static_cast<std::size_t>(k)], options);

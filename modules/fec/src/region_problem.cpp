@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "facemap/core/error.hpp"
+#include "facemap/fec/analysis.hpp"
 #include "kernel.hpp"
 #include "problem_data.hpp"
 #include "subclust_core.hpp"
@@ -19,6 +20,7 @@ struct DirectionBuffers {
     std::vector<double> clusterColumns;  // 17 x padded S of the clustered face
     std::vector<double> potential;       // padded
     std::vector<int> centres;            // rows of the clustered face
+    std::vector<double> centreValues;    // C x 17
     std::vector<double> distance;        // (Sa + Sb) x C
     std::vector<double> weightsA;        // W_a, Sa x C
     std::vector<double> weightsB;        // W_b, Sb x C
@@ -178,8 +180,8 @@ FaceData buildFace(const ExpressionSet& set, const Region& region, const NoiseOp
     data.descriptors.assign(static_cast<std::size_t>(S) * kMembershipFunctions, 0.0);
     for (int i = 0; i < S; ++i) {
         const int v = active[static_cast<std::size_t>(i)];
-        const double u = normaliseToUnitRange(neutral(v, 0), minX, maxX);
-        const double w = normaliseToUnitRange(neutral(v, 1), minY, maxY);
+        const double u = quantiseUnit(normaliseToUnitRange(neutral(v, 0), minX, maxX));
+        const double w = quantiseUnit(normaliseToUnitRange(neutral(v, 1), minY, maxY));
         staticMemberships(
             u, w, options.memberships,
             data.descriptors.data() + static_cast<std::ptrdiff_t>(i) * kMembershipFunctions);
@@ -201,8 +203,8 @@ FaceData buildFace(const ExpressionSet& set, const Region& region, const NoiseOp
                                      : regionMax;
             double* out = data.movement.data() +
                           (static_cast<std::ptrdiff_t>(j) * S + i) * kMovementFunctions;
-            movementMemberships(dx, dy, magnitude / scale, magnitude > tau, options.memberships,
-                                out);
+            movementMemberships(dx, dy, quantiseUnit(magnitude / scale), magnitude > tau,
+                                options.memberships, out);
             double* s =
                 data.descriptors.data() + static_cast<std::ptrdiff_t>(i) * kMembershipFunctions;
             for (int k = 0; k < kMovementFunctions; ++k) {
@@ -321,6 +323,66 @@ struct DirectionContext {
     const DirectionParameters& parameters;
 };
 
+}  // namespace
+
+void computeStaticWeights(const double* weighted, int Sa, int Sb, int dims, const double* centres,
+                          int C, double* distance, double* weightsA, double* weightsB) {
+    const int rows = Sa + Sb;
+    // Distances of every row of both faces to every centre; min/max per centre over all
+    // rows, so a face far from a centre does not get a full-weight vertex for it.
+    for (int i = 0; i < rows; ++i) {
+        const double* v = weighted + static_cast<std::ptrdiff_t>(i) * dims;
+        for (int c = 0; c < C; ++c) {
+            const double* centre = centres + static_cast<std::ptrdiff_t>(c) * dims;
+            double q = 0.0;
+            for (int k = 0; k < dims; ++k) {
+                const double t = v[k] - centre[k];
+                q += t * t;
+            }
+            distance[static_cast<std::ptrdiff_t>(i) * C + c] = std::sqrt(q);
+        }
+    }
+    for (int c = 0; c < C; ++c) {
+        double low = distance[c];
+        double high = low;
+        for (int i = 1; i < rows; ++i) {
+            const double d = distance[static_cast<std::ptrdiff_t>(i) * C + c];
+            low = std::min(low, d);
+            high = std::max(high, d);
+        }
+        const double range = high - low;
+        double sumA = 0.0;
+        double sumB = 0.0;
+        for (int i = 0; i < rows; ++i) {
+            double l = 1.0;
+            if (range > 0.0) {
+                const double t =
+                    1.0 - (distance[static_cast<std::ptrdiff_t>(i) * C + c] - low) / range;
+                const double t2 = t * t;
+                l = t2 * t2;
+            }
+            if (i < Sa) {
+                weightsA[static_cast<std::ptrdiff_t>(i) * C + c] = l;
+                sumA += l;
+            } else {
+                weightsB[static_cast<std::ptrdiff_t>(i - Sa) * C + c] = l;
+                sumB += l;
+            }
+        }
+        // Column-normalise within each face; a column that sums to 0 becomes uniform.
+        for (int i = 0; i < Sa; ++i) {
+            double& x = weightsA[static_cast<std::ptrdiff_t>(i) * C + c];
+            x = sumA > 0.0 ? x / sumA : 1.0 / Sa;
+        }
+        for (int i = 0; i < Sb; ++i) {
+            double& x = weightsB[static_cast<std::ptrdiff_t>(i) * C + c];
+            x = sumB > 0.0 ? x / sumB : 1.0 / Sb;
+        }
+    }
+}
+
+namespace {
+
 // §3: weights, static clustering, W_a and W_b. Returns C.
 int staticAnalysis(const DirectionContext& ctx, DirectionBuffers& buf,
                    DirectionExplanation* explain) {
@@ -366,69 +428,20 @@ int staticAnalysis(const DirectionContext& ctx, DirectionBuffers& buf,
                    buf.potential.data(), nullptr, buf.centres);
     const int C = static_cast<int>(buf.centres.size());
 
-    // Distances of every row of both faces to every centre; min/max per centre over all.
-    sizeTo(buf.distance, static_cast<std::size_t>(rows) * C);
-    for (int i = 0; i < rows; ++i) {
-        const double* v =
-            buf.weighted.data() + static_cast<std::ptrdiff_t>(i) * kMembershipFunctions;
-        for (int c = 0; c < C; ++c) {
-            const double* centre =
-                buf.weighted.data() +
+    sizeTo(buf.centreValues, static_cast<std::size_t>(C) * kMembershipFunctions);
+    for (int c = 0; c < C; ++c) {
+        std::copy_n(
+            buf.weighted.data() +
                 static_cast<std::ptrdiff_t>(first + buf.centres[static_cast<std::size_t>(c)]) *
-                    kMembershipFunctions;
-            double q = 0.0;
-            for (int k = 0; k < kMembershipFunctions; ++k) {
-                const double t = v[k] - centre[k];
-                q += t * t;
-            }
-            buf.distance[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)] =
-                std::sqrt(q);
-        }
+                    kMembershipFunctions,
+            kMembershipFunctions,
+            buf.centreValues.data() + static_cast<std::ptrdiff_t>(c) * kMembershipFunctions);
     }
+    sizeTo(buf.distance, static_cast<std::size_t>(rows) * C);
     sizeTo(buf.weightsA, static_cast<std::size_t>(Sa) * C);
     sizeTo(buf.weightsB, static_cast<std::size_t>(Sb) * C);
-    for (int c = 0; c < C; ++c) {
-        double low = buf.distance[static_cast<std::size_t>(c)];
-        double high = low;
-        for (int i = 1; i < rows; ++i) {
-            const double d =
-                buf.distance[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)];
-            low = std::min(low, d);
-            high = std::max(high, d);
-        }
-        const double range = high - low;
-        double sumA = 0.0;
-        double sumB = 0.0;
-        for (int i = 0; i < rows; ++i) {
-            double l = 1.0;
-            if (range > 0.0) {
-                const double t =
-                    1.0 -
-                    (buf.distance[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)] -
-                     low) /
-                        range;
-                const double t2 = t * t;
-                l = t2 * t2;
-            }
-            if (i < Sa) {
-                buf.weightsA[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)] = l;
-                sumA += l;
-            } else {
-                buf.weightsB[static_cast<std::size_t>(i - Sa) * C + static_cast<std::size_t>(c)] =
-                    l;
-                sumB += l;
-            }
-        }
-        // Column-normalise within each face; a column that sums to 0 becomes uniform.
-        for (int i = 0; i < Sa; ++i) {
-            double& x = buf.weightsA[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)];
-            x = sumA > 0.0 ? x / sumA : 1.0 / Sa;
-        }
-        for (int i = 0; i < Sb; ++i) {
-            double& x = buf.weightsB[static_cast<std::size_t>(i) * C + static_cast<std::size_t>(c)];
-            x = sumB > 0.0 ? x / sumB : 1.0 / Sb;
-        }
-    }
+    computeStaticWeights(buf.weighted.data(), Sa, Sb, kMembershipFunctions, buf.centreValues.data(),
+                         C, buf.distance.data(), buf.weightsA.data(), buf.weightsB.data());
     if (explain != nullptr) {
         explain->sourceDescriptors =
             Eigen::Map<const RowMatrix>(ctx.a.descriptors.data(), Sa, kMembershipFunctions);
@@ -975,6 +988,31 @@ const Eigen::VectorXd& RegionProblem::sourceParameters(int listEntry) const {
 }
 const Eigen::VectorXd& RegionProblem::targetParameters(int listEntry) const {
     return data_->target.parameters.at(static_cast<std::size_t>(listEntry));
+}
+
+StaticWeights staticWeights(const RowMatrix& weightedSource, const RowMatrix& weightedTarget,
+                            const RowMatrix& centres) {
+    const Eigen::Index dims = centres.cols();
+    if (weightedSource.cols() != dims || weightedTarget.cols() != dims) {
+        throw Error::atField("static weights", "columns",
+                             "descriptors and centres must have the same number of columns");
+    }
+    if (centres.rows() == 0 || weightedSource.rows() == 0 || weightedTarget.rows() == 0) {
+        throw Error::atField("static weights", "rows",
+                             "needs at least one centre and one row per face");
+    }
+    const int Sa = static_cast<int>(weightedSource.rows());
+    const int Sb = static_cast<int>(weightedTarget.rows());
+    const int C = static_cast<int>(centres.rows());
+    RowMatrix both(Sa + Sb, dims);
+    both << weightedSource, weightedTarget;
+    std::vector<double> distance(static_cast<std::size_t>(Sa + Sb) * C);
+    StaticWeights result;
+    result.source.resize(Sa, C);
+    result.target.resize(Sb, C);
+    detail::computeStaticWeights(both.data(), Sa, Sb, static_cast<int>(dims), centres.data(), C,
+                                 distance.data(), result.source.data(), result.target.data());
+    return result;
 }
 
 }  // namespace fm::fec

@@ -73,13 +73,22 @@ struct MembershipOptions {
 // Maps `value` from [minimum, maximum] to [-1, 1]; 0 when the range is empty.
 [[nodiscard]] double normaliseToUnitRange(double value, double minimum, double maximum) noexcept;
 
+// Inputs of the membership functions are rounded to a power-of-two grid (2^-32 for the
+// normalised position and distance, 2^-28 degree for the direction): far below any difference
+// that means something, and enough to absorb the rounding noise (1e-16 relative) of a change
+// of units or a shift of the face, which would otherwise flip exact ties between symmetric
+// vertices and make the result depend on the units after all.
+[[nodiscard]] double quantiseUnit(double value) noexcept;
+[[nodiscard]] double quantiseDegrees(double degrees) noexcept;
+
 // The 6 static memberships (columns 0..5) of normalised position (u, w).
 void staticMemberships(double u, double w, const MembershipOptions& options,
                        double out[kStaticFunctions]) noexcept;
 
 // The 11 movement memberships (columns 6..16) of displacement (dx, dy) whose normalised
-// distance is `distance`. A displacement that does not move (`moves` false: its 2D magnitude
-// is within the noise threshold) has all 11 at 0: no movement is not a subtle movement.
+// distance is `distance` (the direction is quantised here; quantise `distance` first). A
+// displacement that does not move (`moves` false: its 2D magnitude is within the noise threshold)
+// has all 11 at 0: no movement is not a subtle movement.
 void movementMemberships(double dx, double dy, double distance, bool moves,
                          const MembershipOptions& options, double out[kMovementFunctions]) noexcept;
 

@@ -213,25 +213,49 @@ std::pair<double, double> auvRange(int number) {
     }
 }
 
+// In units of 1024 FAPU (the whole feature distance); the rule is in wfm.hpp.
 std::pair<double, double> fapRange(int number, Fapu unit) {
+    const auto in = [number](int first, int last) { return number >= first && number <= last; };
     if (number == 3) {
-        return {0.0, 1.0};  // open_jaw
+        return {0.0, 1.0};  // open_jaw: the chin drops one MNS, like AUV11
     }
-    if (number >= 19 && number <= 22) {
-        return {-0.5, 1.0};  // eyelids: 1 closes the eye
+    if (in(6, 7) || in(53, 54)) {
+        return {-0.08, 0.08};  // mouth corners: 0.039, the inner corner stays inside the outer
     }
-    if (number == 23 || number == 24) {
-        return {-1.0, 1.0};  // eyeball yaw
+    if (in(4, 13) || in(16, 17) || in(51, 60)) {
+        return {-0.2, 0.2};  // lips: 0.039, under the upper lip's thickness (v7 - v87 = 0.044)
     }
-    if (number >= 25 && number <= 28) {
+    if (in(14, 15)) {
+        return {-0.5, 0.5};  // jaw thrust and shift: 0.098
+    }
+    if (number == 18) {
+        return {-0.3, 0.3};  // depress_chin: the chin boss stays below the lower lip
+    }
+    if (in(19, 22)) {
+        return {-0.5, 1.0};  // eyelids: 1 closes the eye (IRISD is the lid opening)
+    }
+    if (in(23, 24)) {
+        return {-1.0, 1.0};  // eyeball yaw: the iris stays between the eye corners
+    }
+    if (in(25, 28)) {
         return {-0.5, 0.5};  // eyeball pitch and thrust
     }
-    if (number == 29 || number == 30) {
-        return {-0.25, 0.25};  // pupil dilation
+    if (in(29, 30)) {
+        return {-0.25, 0.25};  // pupils: the iris grows or shrinks by half
     }
-    if (number == 41 || number == 42) {
-        return {0.0, 0.25};  // cheek lifts
+    if (in(31, 36)) {
+        return {-0.25, 0.25};  // eyebrows: 0.106, like AUV3 and AUV5 (0.13, 0.17)
     }
+    if (in(37, 40)) {
+        return {-0.15, 0.15};  // brow squeeze, cheek puff: 0.092, the inner brow keeps its side
+    }
+    if (in(41, 42)) {
+        return {0.0, 0.25};  // cheek lifts: cheeks are lifted, not pulled down
+    }
+    if (in(61, 64)) {
+        return {-0.15, 0.15};  // nose: 0.063
+    }
+    // FAPs CANDIDE-3 does not have: about 0.1 model units.
     switch (unit) {
         case Fapu::MNS:
             return {-0.5, 0.5};
@@ -600,10 +624,13 @@ class WfmReader {
             "1024 MPEG-4 FAPU = the feature distance measured on the neutral mesh";
         model.metadata["ranges"] =
             "[-m, m] where both directions are facial actions, one-sided where the opposite "
-            "would push through the face; AUVs m = 1; FAPs about 0.1 model units at the range "
-            "end (0.5 MNS, 0.2 MW, 0.25 ENS, 0.15 ES) except at natural stops (open_jaw [0,1], "
-            "eyelids [-0.5,1], eyeball yaw [-1,1], pitch/thrust [-0.5,0.5], pupils "
-            "[-0.25,0.25], cheek lifts [0,0.25]); shape units [-1, 1]";
+            "would push through the face. AUVs m = 1 ([0, 1] for upper lip raiser, jaw drop, "
+            "eyes closed, lid tightener, nose wrinkler, lip presser); FAPs so that the moved "
+            "vertices stay within their feature: lips 0.2 MNS and mouth corners 0.08 MW (0.039, "
+            "under the upper lip's thickness), depress_chin 0.3 MNS, jaw thrust/shift 0.5 MNS, "
+            "eyebrows 0.25 ENS, brow squeeze and cheek puff 0.15 ES, nose 0.15 ENS, eyeball yaw "
+            "1, pitch/thrust 0.5, pupils 0.25 IRISD; natural stops: open_jaw [0, 1], eyelids "
+            "[-0.5, 1] (1 closes the eye), cheek lifts [0, 0.25]. Shape units [-1, 1]";
         if (fapu_) {
             model.metadata["fapu.ES"] = formatNumber(fapu_->eyeSeparation);
             model.metadata["fapu.ES.measure"] =

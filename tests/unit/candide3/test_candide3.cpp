@@ -338,19 +338,61 @@ TEST(Candide3, RangesFollowTheDocumentedRule) {
     const fm::Positions lid =
         face.deform(unitVector(face.parameterIndex("FAP19_close_t_l_eyelid"), 1.0));
     EXPECT_NEAR(lid(21, 1), face.neutral.vertices(22, 1), 1e-12);
+}
 
-    // FAPs without a natural stop move their largest vertex by about 0.1 at the range ends.
-    const std::set<int> stops{3, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 41, 42};
+// At both ends of every range the face stays a face: the claims of wfm.hpp's range rule.
+TEST(Candide3, RangeEndsKeepFeaturesInPlace) {
+    const fm::FaceModel& face = candide();
+    const auto fapNumber = [](const std::string& name) {
+        return name.rfind("FAP", 0) == 0 ? std::stoi(name.substr(3)) : -1;
+    };
+    const auto in = [](int n, int first, int last) { return n >= first && n <= last; };
     for (int k = 0; k < face.parameterCount(); ++k) {
         const fm::Parameter& p = face.parameters[std::size_t(k)];
-        if (p.name.rfind("FAP", 0) != 0 || stops.count(std::stoi(p.name.substr(3))) != 0) {
+        if (p.group != "animation unit") {
             continue;
         }
+        const int fap = fapNumber(p.name);
         for (const double end : {p.minimum, p.maximum}) {
-            const fm::Positions moved = face.deform(unitVector(k, end));
-            const double largest = (moved - face.neutral.vertices).rowwise().norm().maxCoeff();
-            EXPECT_GT(largest, 0.08) << p.name << " at " << end;
-            EXPECT_LT(largest, 0.12) << p.name << " at " << end;
+            if (end == 0.0) {
+                continue;
+            }
+            SCOPED_TRACE(p.name + " at " + std::to_string(end));
+            const fm::Positions x = face.deform(unitVector(k, end));
+            Eigen::Index front = 0;
+            x.col(2).maxCoeff(&front);
+            EXPECT_EQ(front, 5);  // the nose tip stays nearest the viewer
+            if (in(fap, 4, 17) || in(fap, 51, 60)) {
+                // Outer lip contours stay outside the inner ones, corners stay in order.
+                EXPECT_GT(x(7, 1), x(87, 1));
+                EXPECT_GT(x(79, 1), x(81, 1));
+                EXPECT_GT(x(80, 1), x(82, 1));
+                EXPECT_LT(x(8, 1), x(40, 1));
+                EXPECT_LT(x(85, 1), x(83, 1));
+                EXPECT_LT(x(86, 1), x(84, 1));
+                EXPECT_LT(x(88, 0), x(31, 0));
+                EXPECT_GT(x(89, 0), x(64, 0));
+            }
+            if (fap == 18) {
+                EXPECT_LT(x(9, 1), x(8, 1));  // chin boss below the lower lip
+            }
+            if (in(fap, 31, 38)) {
+                EXPECT_GT(x(17, 0), 0.0);  // inner brows keep their side
+                EXPECT_LT(x(50, 0), 0.0);
+                for (const int brow : {15, 16, 17, 18, 48, 49, 50, 51}) {
+                    EXPECT_GT(x(brow, 1), x(23, 1));  // above the eye corners
+                }
+            }
+            if (in(fap, 23, 24)) {
+                for (const int iris : {67, 68, 71, 72}) {
+                    EXPECT_GT(x(iris, 0), x(23, 0));
+                    EXPECT_LT(x(iris, 0), x(20, 0));
+                }
+                for (const int iris : {69, 70, 73, 74}) {
+                    EXPECT_LT(x(iris, 0), x(56, 0));
+                    EXPECT_GT(x(iris, 0), x(53, 0));
+                }
+            }
         }
     }
 }
@@ -510,7 +552,7 @@ TEST_F(MalformedWfm, TruncatedAtALineBoundaryNamesTheLastLine) {
 }
 
 TEST_F(MalformedWfm, TruncatedInsideARowNamesThatRow) {
-    const long cut = faceList + 1 + 20;  // triangle 20
+    const long cut = faceList + 1 + 20;                     // triangle 20
     line(cut) = line(cut).substr(0, line(cut).rfind(' '));  // drop the third vertex id
     lines.resize(static_cast<std::size_t>(cut));
     const auto path = scratch("cut-row.wfm");

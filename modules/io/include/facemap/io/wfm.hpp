@@ -32,14 +32,21 @@
 // The values and the vertices are also recorded in FaceModel::metadata ("fapu.*").
 //
 // Ranges (neutral 0). Bidirectional [-m, m] where moving both ways is a facial action, one-
-// sided where the opposite would push through the face. AUVs: m = 1 (the file's scale; AUV6
-// eyes closed at 1 closes the lids exactly); [0, 1] for upper lip raiser, jaw drop, eyes
-// closed, lid tightener, nose wrinkler and lip presser. FAPs: m is about 0.1 model units of
-// movement at the range end (comparable to the AUVs' 0.13 to 0.26): 0.5 MNS, 0.2 MW,
-// 0.25 ENS, 0.15 ES; except where the face has a natural stop: open_jaw [0, 1] (0.196, like
-// AUV11's jaw drop), the eyelid FAPs [-0.5, 1] (1 closes the eye: IRISD is the lid opening),
-// eyeball yaw [-1, 1] and pitch/thrust [-0.5, 0.5] (the iris stays in the eye opening),
-// pupil dilation [-0.25, 0.25], and cheek lifts [0, 0.25]. Shape units: [-1, 1].
+// sided where the opposite would push through the face.
+//  - AUVs: m = 1, the file's scale (AUV6 eyes closed at 1 closes the lids exactly); [0, 1] for
+//    upper lip raiser, jaw drop, eyes closed, lid tightener, nose wrinkler and lip presser.
+//  - FAPs, in units of 1024 FAPU, so that the moved vertices stay within their feature:
+//    lips (4-13, 16, 17, 51-60) +-0.2 MNS and mouth corners (6, 7, 53, 54) +-0.08 MW, both
+//    0.039, under the upper lip's thickness (v7 - v87 = 0.044), so a lip contour does not pass
+//    the next one and an inner corner stays inside the outer (the inner lips touch at
+//    neutral, so one that moves towards the other goes through it); depress_chin +-0.3 MNS (the
+//    chin boss stays below the lower lip); jaw thrust/shift +-0.5 MNS; eyebrows +-0.25 ENS
+//    (0.106, like AUV3 and AUV5); brow squeeze and cheek puff +-0.15 ES (the inner brow keeps
+//    its side); nose +-0.15 ENS; eyeball yaw +-1, pitch/thrust +-0.5 and pupils +-0.25 IRISD
+//    (the iris stays between the eye corners). Natural stops: open_jaw [0, 1] (0.196, like
+//    AUV11), eyelids [-0.5, 1] (1 closes the eye: IRISD is the lid opening), cheek lifts
+//    [0, 0.25].
+//  - Shape units: [-1, 1].
 //
 // Frame: CANDIDE-3 is stored in the canonical frame (+Y up, the nose tip, vertex 5, has the
 // largest z, +X is the subject's left), so no transform is applied.

@@ -1,0 +1,1 @@
+#include "api2_plugin.hpp"

@@ -31,5 +31,6 @@ private:
 void addInfoCommand(CLI::App& app, CliContext& context);
 void addExtractCommand(CLI::App& app, CliContext& context);
 void addPluginsCommand(CLI::App& app, CliContext& context);
+void addTrainCommand(CLI::App& app, CliContext& context);
 
 }  // namespace fm::cli

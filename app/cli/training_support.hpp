@@ -1,0 +1,104 @@
+#pragma once
+// What `facemap train` and `facemap experiment` share: loading a pair of faces and building a
+// region's mapping problem, the training progress display, and the files of a run directory.
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_context.hpp"
+#include "facemap/core/expression.hpp"
+#include "facemap/fec/region_problem.hpp"
+#include "facemap/training/checkpoint.hpp"
+#include "facemap/training/pso.hpp"
+
+namespace fm::cli {
+
+// Two faces with their default expression sets (thesis 3.4).
+struct MappingPair {
+    std::string sourceArgument;  // a shipped name, or an absolute path
+    std::string targetArgument;
+    LoadedFace source;
+    LoadedFace target;
+    ExpressionSet sourceSet;
+    ExpressionSet targetSet;
+};
+
+// A face argument as it should be recorded: shipped names stay names, files become absolute
+// so that a run can be resumed from another working directory.
+[[nodiscard]] std::string recordedFaceArgument(const std::string& argument);
+
+[[nodiscard]] MappingPair loadMappingPair(CliContext& context, const std::string& source,
+                                          const std::string& target);
+
+// Throws fm::Error listing the face's regions when it has none of that name.
+[[nodiscard]] fec::RegionProblem makeRegionProblem(const MappingPair& pair,
+                                                   const std::string& region,
+                                                   const fec::MappingOptions& options = {});
+
+// The `problem` object of a checkpoint: faces, region, the mapping options that matter.
+[[nodiscard]] nlohmann::json problemDescription(const MappingPair& pair, const std::string& region,
+                                                const fec::MappingOptions& options);
+
+// One iteration line per call (when not a terminal) or a bar redrawn in place (terminal).
+class TrainingProgress {
+  public:
+    // `every`: when not a terminal, print at most one line per this interval (the last
+    // iteration always); zero prints every iteration.
+    explicit TrainingProgress(std::string label,
+                              std::chrono::milliseconds every = std::chrono::milliseconds(0));
+    void update(const training::TrainingState& state);
+    // Ends the bar's line on a terminal.
+    void finish();
+
+  private:
+    std::string label_;
+    bool terminal_;
+    std::chrono::milliseconds every_;
+    std::chrono::steady_clock::time_point start_;
+    std::chrono::steady_clock::time_point lastPrint_{};
+    int firstIteration_ = -1;
+    bool open_ = false;
+};
+
+// Ctrl-C asks a training to stop after the current iteration, so its checkpoint is complete.
+void installInterruptHandler();
+[[nodiscard]] bool interruptRequested();
+
+// The files of a run directory.
+struct RunDirectory {
+    std::filesystem::path root;
+    [[nodiscard]] std::filesystem::path checkpoint() const { return root / "checkpoint.json"; }
+    [[nodiscard]] std::filesystem::path history() const { return root / "history.csv"; }
+    [[nodiscard]] std::filesystem::path best() const { return root / "best-parameters.json"; }
+    [[nodiscard]] std::filesystem::path table() const { return root / "mapping-table.json"; }
+};
+
+inline const io::DocumentType kTrainingResultDocument{"facemap.training-result", 1};
+inline const io::DocumentType kRegionMappingDocument{"facemap.region-mapping", 1};
+
+// Every fitness part of §6 (thesis Table 6 columns among them).
+[[nodiscard]] nlohmann::json fitnessPartsJson(const fec::FitnessParts& parts);
+// The 32 values by name: {"forward": {"w_left": .., ..}, "backward": {..}}.
+[[nodiscard]] nlohmann::json namedParameters(std::span<const double> position);
+
+// best-parameters.json: the best swarm's best position, its full evaluation, each swarm's
+// best, the options and why the run stopped.
+[[nodiscard]] nlohmann::json trainingResultJson(const training::TrainingState& state,
+                                                const nlohmann::json& problem,
+                                                const fec::RegionProblem& mapping,
+                                                training::StopReason reason);
+// mapping-table.json: the best position's forward and backward tables by expression label.
+[[nodiscard]] nlohmann::json regionMappingJson(const fec::RegionProblem& mapping,
+                                               const fec::RegionEvaluation& evaluation);
+
+// Checkpoint and CSV, written after every iteration.
+void writeIterationFiles(const RunDirectory& run, const training::Checkpoint& checkpoint);
+// Best parameters and mapping table, written when a run stops.
+void writeFinalFiles(const RunDirectory& run, const training::TrainingState& state,
+                     const nlohmann::json& problem, const fec::RegionProblem& mapping,
+                     training::StopReason reason);
+
+}  // namespace fm::cli

@@ -1,0 +1,23 @@
+# Command-line tests: run build/bin/facemap and check exit codes (0 ok, 1 failure, 2 usage)
+# and, where given, a text its output must contain.
+#   facemap_cli_test(name EXIT code [OUTPUT text] ARGS arg...)
+function(facemap_cli_test name)
+  cmake_parse_arguments(ARG "" "EXIT;OUTPUT" "ARGS" ${ARGN})
+  list(JOIN ARG_ARGS "|" joined)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facemap>|${joined}"
+            -DEXPECTED_EXIT=${ARG_EXIT} "-DEXPECTED_OUTPUT=${ARG_OUTPUT}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+endfunction()
+
+# CANDIDE-3 (plugins/candide3)
+facemap_cli_test(candide3_info EXIT 0 OUTPUT "vertices:   113" ARGS info candide3)
+facemap_cli_test(candide3_info_json EXIT 0 OUTPUT "\"vertices\": 113" ARGS info candide3 --json)
+facemap_cli_test(candide3_extract_auvs EXIT 0 OUTPUT "wrote 44 expressions of candide3"
+  ARGS extract candide3 -o ${CMAKE_CURRENT_BINARY_DIR}/candide3-auv.json --params "AUV*")
+facemap_cli_test(candide3_malformed_wfm EXIT 1 OUTPUT "bad-number.wfm:6: 'one' is not a number"
+  ARGS info ${FACEMAP_TEST_DATA}/wfm/bad-number.wfm)
+facemap_cli_test(candide3_unknown_face EXIT 1 OUTPUT "candide3" ARGS info no-such-face)
+facemap_cli_test(info_without_face EXIT 2 ARGS info)
+facemap_cli_test(info_unknown_option EXIT 2 ARGS info candide3 --no-such-option)

@@ -8,7 +8,7 @@ endif()
 facemap_library(facemap_ui
   SOURCES ${FACEMAP_UI_SOURCES}
   PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets FaceMap::core FaceMap::pipeline
-  PRIVATE ${VTK_LIBRARIES} QCustomPlotQt6::QCustomPlotQt6 OpenGL::GL)
+  PRIVATE FaceMap::io ${VTK_LIBRARIES} QCustomPlotQt6::QCustomPlotQt6 OpenGL::GL)
 if(TARGET FaceMap::render)
   target_link_libraries(facemap_ui PUBLIC FaceMap::render)
 endif()

@@ -1,0 +1,26 @@
+#pragma once
+// The node kinds of the cloning pipeline, shared by the studio and `facemap run`.
+// Values on the ports: Face = fm::LoadedFace, Expressions = fm::ExpressionSet.
+
+#include <memory>
+
+#include "facemap/pipeline/graph.hpp"
+
+namespace fm {
+class FaceModel;
+class PluginManager;
+struct RegionSet;
+}  // namespace fm
+
+namespace fm::pipeline {
+
+// Every kind the product knows. Face loading goes through `plugins`; when null, one shared
+// manager with the default plugin folders is loaded on first use.
+[[nodiscard]] NodeRegistry standardNodeRegistry(std::shared_ptr<const PluginManager> plugins = {});
+
+// What a Face port carries, for viewers that show it. Throws fm::Error for another type.
+[[nodiscard]] const FaceModel& faceModelOf(const PortValue& face);
+// Its region labels, null when the face came without any.
+[[nodiscard]] const RegionSet* faceRegionsOf(const PortValue& face);
+
+}  // namespace fm::pipeline

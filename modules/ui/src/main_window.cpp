@@ -1,0 +1,802 @@
+#include "facemap/ui/main_window.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTextBrowser>
+#include <QTimer>
+#include <QUndoStack>
+#include <QVBoxLayout>
+#include <cerrno>
+#include <csignal>
+#include <iostream>
+
+#include "facemap/core/error.hpp"
+#include "facemap/core/face_model.hpp"
+#include "facemap/io/json_document.hpp"
+#include "facemap/pipeline/node_kinds.hpp"
+#include "facemap/ui/face_viewport.hpp"
+#include "facemap/ui/fitness_plot.hpp"
+#include "facemap/ui/node_editor_model.hpp"
+#include "facemap/ui/node_editor_scene.hpp"
+#include "facemap/ui/node_editor_view.hpp"
+#include "facemap/ui/node_palette.hpp"
+#include "facemap/ui/pipeline_runner.hpp"
+#include "facemap/ui/properties_panel.hpp"
+
+namespace fm::ui {
+
+using pipeline::NodeState;
+
+namespace {
+
+constexpr int maximumRecentFiles = 8;
+const char* const recentKey = "recentFiles";
+const char* const lastFolderKey = "lastFolder";
+const char* const projectFilter = "FaceMap projects (*.fmproj);;All files (*)";
+
+io::DocumentType projectType() {
+    return {MainWindow::projectFormat, MainWindow::projectVersion};
+}
+
+QString recoveryDirectory() {
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+           QStringLiteral("/recovery");
+}
+
+bool processAlive(qint64 pid) {
+    return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
+QString displayName(const QString& path) {
+    return path.isEmpty() ? QObject::tr("Untitled") : QFileInfo(path).fileName();
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const pipeline::NodeRegistry& registry, QWidget* parent)
+    : QMainWindow(parent), graph_(std::make_unique<pipeline::Graph>(registry)) {
+    setObjectName(QStringLiteral("mainWindow"));
+    model_ = new NodeEditorModel(*graph_, this);
+    runner_ = new PipelineRunner(*graph_, this);
+    scene_ = new NodeEditorScene(*model_, this);
+    view_ = new NodeEditorView(scene_, this);
+    view_->setObjectName(QStringLiteral("nodeEditor"));
+    setCentralWidget(view_);
+
+    createActions();
+    createDocks();
+    createMenus();
+
+    runState_ = new QLabel(tr("Ready"), this);
+    statusBar()->addPermanentWidget(runState_);
+
+    connect(model_, &NodeEditorModel::statusMessage, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connect(model_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(model_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
+    connect(scene_, &NodeEditorScene::currentNodeChanged, properties_, &PropertiesPanel::setNode);
+    connect(runner_, &PipelineRunner::nodeStatusChanged, this,
+            [this](int node, const pipeline::NodeStatus& status) {
+                scene_->setNodeStatus(node, status);
+                if (status.state == NodeState::Failed && runner_->isRunning()) {
+                    ++failedNodes_;
+                    const pipeline::Node* n = graph_->node(node);
+                    log_->appendPlainText(tr("%1 failed: %2")
+                                              .arg(n ? QString::fromStdString(n->title) : "?",
+                                                   QString::fromStdString(status.message)));
+                }
+            });
+    connect(runner_, &PipelineRunner::logMessage, this, [this](const QString& line) {
+        log_->appendPlainText(QTime::currentTime().toString(QStringLiteral("HH:mm:ss ")) + line);
+    });
+    connect(runner_, &PipelineRunner::finished, this, &MainWindow::onRunFinished);
+    connect(runner_, &PipelineRunner::pausedChanged, this, [this](bool paused) {
+        runState_->setText(paused ? tr("Paused") : tr("Running"));
+        updateRunActions();
+    });
+    connect(view_, &NodeEditorView::runToNodeRequested, this, &MainWindow::runTo);
+    connect(palette_, &NodePalette::addRequested, view_, &NodeEditorView::addNodeAtCentre);
+
+    autosaveTimer_ = new QTimer(this);
+    connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
+    setAutosaveInterval(QSettings().value(QStringLiteral("autosave/seconds"), 60).toInt());
+
+    resize(1280, 800);
+    updateTitle();
+    updateRunActions();
+}
+
+MainWindow::~MainWindow() {
+    // Everything that watches the graph goes before the graph does.
+    delete runner_;
+    delete properties_;
+    delete view_;
+    delete scene_;
+    delete model_;
+    QFile::remove(recoveryFile());
+}
+
+void MainWindow::setInteractive(bool interactive) {
+    interactive_ = interactive;
+}
+
+void MainWindow::setResourceDirectory(const std::filesystem::path& directory) {
+    resources_ = directory;
+}
+
+void MainWindow::appendLog(const QString& line) {
+    log_->appendPlainText(line);
+}
+
+void MainWindow::createActions() {
+    const auto action = [this](const QString& text, const QKeySequence& key, auto slot) {
+        auto* a = new QAction(text, this);
+        if (!key.isEmpty()) {
+            a->setShortcut(key);
+        }
+        connect(a, &QAction::triggered, this, slot);
+        return a;
+    };
+    new_ = action(tr("&New"), QKeySequence::New, [this] { newProject(); });
+    new_->setStatusTip(tr("Start an empty pipeline"));
+    open_ = action(tr("&Open..."), QKeySequence::Open, [this] {
+        if (!maybeSave()) {
+            return;
+        }
+        const QString folder = QSettings().value(lastFolderKey, QDir::homePath()).toString();
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open Project"), folder, tr(projectFilter));
+        if (!path.isEmpty()) {
+            openProject(path);
+        }
+    });
+    open_->setStatusTip(tr("Open a pipeline project"));
+    save_ = action(tr("&Save"), QKeySequence::Save, [this] { saveProject(); });
+    saveAs_ = action(tr("Save &As..."), QKeySequence::SaveAs, [this] {
+        const QString folder = currentFile_.isEmpty()
+                                   ? QSettings().value(lastFolderKey, QDir::homePath()).toString()
+                                   : currentFile_;
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Save Project"), folder, tr(projectFilter));
+        if (!path.isEmpty()) {
+            saveProjectAs(path);
+        }
+    });
+    quit_ = action(tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+    quit_->setMenuRole(QAction::QuitRole);
+
+    undo_ = model_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo_->setShortcuts(QKeySequence::Undo);
+    redo_ = model_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo_->setShortcuts(QKeySequence::Redo);
+
+    run_ = action(tr("&Run"), QKeySequence(Qt::Key_F5), [this] { runPipeline(); });
+    run_->setStatusTip(tr("Run every node that needs running"));
+    runSelected_ = action(tr("Run &Selected"), QKeySequence(Qt::SHIFT | Qt::Key_F5), [this] {
+        const std::vector<int> selected = scene_->selectedNodes();
+        if (!selected.empty()) {
+            startRun(selected);
+        }
+    });
+    runSelected_->setStatusTip(tr("Run the selected nodes and what they need"));
+    cancel_ = action(tr("&Cancel"), QKeySequence(Qt::Key_Escape), [this] { cancelRun(); });
+    cancel_->setStatusTip(tr("Stop the running pipeline"));
+    pause_ = action(tr("&Pause"), QKeySequence(Qt::Key_F6),
+                    [this] { runner_->setPaused(!runner_->isPaused()); });
+    pause_->setStatusTip(tr("Hold the running pipeline at its next progress step"));
+
+    zoomIn_ = action(tr("Zoom &In"), QKeySequence::ZoomIn,
+                     [this] { view_->setZoom(view_->zoom() * 1.25); });
+    zoomOut_ = action(tr("Zoom &Out"), QKeySequence::ZoomOut,
+                      [this] { view_->setZoom(view_->zoom() / 1.25); });
+    about_ = action(tr("&About FaceMap Studio"), QKeySequence(), [this] { showAbout(); });
+    about_->setMenuRole(QAction::AboutRole);
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(new_);
+    file->addAction(open_);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+    rebuildRecentMenu();
+    file->addSeparator();
+    file->addAction(save_);
+    file->addAction(saveAs_);
+    file->addSeparator();
+    file->addAction(quit_);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(undo_);
+    edit->addAction(redo_);
+    edit->addSeparator();
+    edit->addAction(view_->cutAction());
+    edit->addAction(view_->copyAction());
+    edit->addAction(view_->pasteAction());
+    edit->addAction(view_->deleteAction());
+    edit->addSeparator();
+    edit->addAction(view_->selectAllAction());
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    viewMenu_->addAction(view_->fitAction());
+    viewMenu_->addAction(zoomIn_);
+    viewMenu_->addAction(zoomOut_);
+    viewMenu_->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+        viewMenu_->addAction(dock->toggleViewAction());
+    }
+
+    QMenu* run = menuBar()->addMenu(tr("&Run"));
+    run->addAction(run_);
+    run->addAction(runSelected_);
+    run->addAction(pause_);
+    run->addAction(cancel_);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(about_);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::createDocks() {
+    const auto dock = [this](const QString& title, const QString& name, QWidget* content,
+                             Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(content);
+        addDockWidget(area, d);
+        return d;
+    };
+    palette_ = new NodePalette(graph_->registry(), this);
+    dock(tr("Nodes"), QStringLiteral("paletteDock"), palette_, Qt::LeftDockWidgetArea);
+
+    properties_ = new PropertiesPanel(*model_, this);
+    QDockWidget* propertiesDock = dock(tr("Properties"), QStringLiteral("propertiesDock"),
+                                       properties_, Qt::RightDockWidgetArea);
+
+    // Source and target faces side by side (the thesis's review layout).
+    auto* faces = new QWidget(this);
+    auto* facesLayout = new QHBoxLayout(faces);
+    facesLayout->setContentsMargins(2, 2, 2, 2);
+    const auto column = [faces, facesLayout](QLabel*& caption, FaceViewport*& viewport,
+                                             const QString& text, const QString& name) {
+        auto* box = new QVBoxLayout;
+        caption = new QLabel(text, faces);
+        caption->setAlignment(Qt::AlignCenter);
+        viewport = new FaceViewport(faces);
+        viewport->setObjectName(name);
+        viewport->setMinimumSize(200, 200);
+        box->addWidget(caption);
+        box->addWidget(viewport, 1);
+        facesLayout->addLayout(box, 1);
+    };
+    column(sourceCaption_, sourceViewport_, tr("Source"), QStringLiteral("sourceViewport"));
+    column(targetCaption_, targetViewport_, tr("Target"), QStringLiteral("targetViewport"));
+    QDockWidget* facesDock =
+        dock(tr("Faces"), QStringLiteral("facesDock"), faces, Qt::RightDockWidgetArea);
+    splitDockWidget(propertiesDock, facesDock, Qt::Vertical);
+
+    // Training: the live plot and its controls.
+    auto* training = new QWidget(this);
+    auto* trainingLayout = new QVBoxLayout(training);
+    trainingLayout->setContentsMargins(2, 2, 2, 2);
+    fitnessPlot_ = new FitnessPlot(training);
+    trainingLayout->addWidget(fitnessPlot_, 1);
+    auto* buttons = new QHBoxLayout;
+    pauseButton_ = new QPushButton(tr("Pause"), training);
+    resumeButton_ = new QPushButton(tr("Resume"), training);
+    stopButton_ = new QPushButton(tr("Stop"), training);
+    auto* logScale = new QCheckBox(tr("Logarithmic"), training);
+    buttons->addWidget(pauseButton_);
+    buttons->addWidget(resumeButton_);
+    buttons->addWidget(stopButton_);
+    buttons->addStretch();
+    buttons->addWidget(logScale);
+    trainingLayout->addLayout(buttons);
+    connect(pauseButton_, &QPushButton::clicked, this, [this] { runner_->setPaused(true); });
+    connect(resumeButton_, &QPushButton::clicked, this, [this] { runner_->setPaused(false); });
+    connect(stopButton_, &QPushButton::clicked, this, &MainWindow::cancelRun);
+    connect(logScale, &QCheckBox::toggled, fitnessPlot_, &FitnessPlot::setLogarithmic);
+    QDockWidget* trainingDock =
+        dock(tr("Training"), QStringLiteral("trainingDock"), training, Qt::BottomDockWidgetArea);
+
+    log_ = new QPlainTextEdit(this);
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(5000);
+    log_->setObjectName(QStringLiteral("log"));
+    QDockWidget* logDock =
+        dock(tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
+    splitDockWidget(trainingDock, logDock, Qt::Horizontal);
+    resizeDocks({propertiesDock, facesDock}, {300, 420}, Qt::Vertical);
+    resizeDocks({trainingDock}, {230}, Qt::Vertical);
+}
+
+void MainWindow::restoreSettings() {
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+}
+
+void MainWindow::writeSettings() const {
+    if (!interactive_) {
+        return;
+    }
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+}
+
+QStringList MainWindow::recentFiles() const {
+    return QSettings().value(recentKey).toStringList();
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    QSettings settings;
+    settings.setValue(lastFolderKey, QFileInfo(absolute).absolutePath());
+    QStringList recent = settings.value(recentKey).toStringList();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > maximumRecentFiles) {
+        recent.removeLast();
+    }
+    settings.setValue(recentKey, recent);
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList recent = recentFiles();
+    for (int i = 0; i < recent.size(); ++i) {
+        const QString path = recent[i];
+        QAction* a = recentMenu_->addAction(
+            QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        a->setStatusTip(path);
+        a->setToolTip(path);
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (!maybeSave()) {
+                return;
+            }
+            if (!openProject(path) && !QFileInfo::exists(path)) {
+                QSettings settings;
+                QStringList list = settings.value(recentKey).toStringList();
+                list.removeAll(path);
+                settings.setValue(recentKey, list);
+            }
+        });
+    }
+    if (!recent.isEmpty()) {
+        recentMenu_->addSeparator();
+    }
+    QAction* clear =
+        recentMenu_->addAction(tr("&Clear Recent"), this, [] { QSettings().remove(recentKey); });
+    clear->setEnabled(!recent.isEmpty());
+}
+
+bool MainWindow::isModified() const {
+    return !model_->undoStack()->isClean() || recoveredChanges_;
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(QStringLiteral("%1[*] \u2014 FaceMap Studio").arg(displayName(currentFile_)));
+    setWindowModified(isModified());
+}
+
+void MainWindow::setCurrentFile(const QString& path) {
+    currentFile_ = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+    updateTitle();
+}
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+    statusBar()->showMessage(message, 15000);
+    log_->appendPlainText(message);
+    if (interactive_) {
+        QMessageBox::critical(this, title, message);
+    } else {
+        std::cerr << title.toStdString() << ": " << message.toStdString() << "\n";
+    }
+}
+
+bool MainWindow::maybeSave() {
+    if (!isModified() || !interactive_) {
+        return true;
+    }
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved Changes"),
+        tr("The project \"%1\" has unsaved changes.\nSave them first?")
+            .arg(displayName(currentFile_)),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) {
+        return saveProject();
+    }
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newProject() {
+    if (runner_->isRunning() || !maybeSave()) {
+        return;
+    }
+    model_->clear();
+    recoveredChanges_ = false;
+    fitnessPlot_->clear();
+    setCurrentFile({});
+    view_->fitToView();
+    statusBar()->showMessage(tr("New project"), 4000);
+}
+
+bool MainWindow::openProject(const QString& path) {
+    if (runner_->isRunning()) {
+        reportError(tr("Cannot Open Project"), tr("Stop the running pipeline first."));
+        return false;
+    }
+    try {
+        const nlohmann::json document =
+            io::readJsonDocument(std::filesystem::path(path.toStdString()), projectType());
+        model_->load(document, path.toStdString());
+    } catch (const std::exception& error) {
+        // fm::Error already names the file and the field; anything else gets the file.
+        const QString what = QString::fromUtf8(error.what());
+        reportError(tr("Cannot Open Project"),
+                    dynamic_cast<const Error*>(&error) ? what : path + ": " + what);
+        return false;
+    }
+    recoveredChanges_ = false;
+    model_->undoStack()->setClean();
+    fitnessPlot_->clear();
+    setCurrentFile(path);
+    if (interactive_) {
+        addRecentFile(path);
+    }
+    QTimer::singleShot(0, this, &MainWindow::fitToView);
+    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+bool MainWindow::saveProject() {
+    if (currentFile_.isEmpty()) {
+        if (!interactive_) {
+            return false;
+        }
+        const QString folder = QSettings().value(lastFolderKey, QDir::homePath()).toString();
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Save Project"), folder + "/untitled.fmproj", tr(projectFilter));
+        return !path.isEmpty() && saveProjectAs(path);
+    }
+    return saveProjectAs(currentFile_);
+}
+
+bool MainWindow::saveProjectAs(const QString& requested) {
+    QString path = requested;
+    if (QFileInfo(path).suffix().isEmpty()) {
+        path += QStringLiteral(".fmproj");
+    }
+    try {
+        io::writeJsonDocument(std::filesystem::path(path.toStdString()), projectType(),
+                              graph_->toJson());
+    } catch (const std::exception& error) {
+        reportError(tr("Cannot Save Project"), QString::fromUtf8(error.what()));
+        return false;
+    }
+    model_->undoStack()->setClean();
+    recoveredChanges_ = false;
+    setCurrentFile(path);
+    if (interactive_) {
+        addRecentFile(path);
+    }
+    autosave();  // nothing unsaved any more: drops the recovery file
+    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+void MainWindow::setAutosaveInterval(int seconds) {
+    autosaveTimer_->stop();
+    if (seconds > 0) {
+        autosaveTimer_->start(seconds * 1000);
+    }
+}
+
+QString MainWindow::recoveryFile() const {
+    return recoveryDirectory() +
+           QStringLiteral("/recovery-%1.fmproj").arg(QCoreApplication::applicationPid());
+}
+
+void MainWindow::autosave() {
+    const QString path = recoveryFile();
+    if (!isModified()) {
+        QFile::remove(path);
+        return;
+    }
+    nlohmann::json body = graph_->toJson();
+    body["recoveryOf"] = currentFile_.toStdString();
+    body["savedAt"] = QDateTime::currentDateTime().toString(Qt::ISODate).toStdString();
+    try {
+        QDir().mkpath(recoveryDirectory());
+        io::writeJsonDocument(std::filesystem::path(path.toStdString()), projectType(),
+                              std::move(body));
+    } catch (const std::exception& error) {
+        // Autosave runs from a timer: tell the log, never interrupt with a dialog.
+        log_->appendPlainText(tr("Autosave failed: %1").arg(QString::fromUtf8(error.what())));
+    }
+}
+
+QStringList MainWindow::orphanedRecoveryFiles() {
+    QStringList orphans;
+    const QDir folder(recoveryDirectory());
+    for (const QFileInfo& info :
+         folder.entryInfoList({QStringLiteral("recovery-*.fmproj")}, QDir::Files, QDir::Time)) {
+        bool ok = false;
+        const qint64 pid = info.completeBaseName().mid(9).toLongLong(&ok);
+        if (ok && pid != QCoreApplication::applicationPid() && !processAlive(pid)) {
+            orphans << info.absoluteFilePath();
+        }
+    }
+    return orphans;
+}
+
+bool MainWindow::offerRecovery() {
+    if (!interactive_) {
+        return false;
+    }
+    for (const QString& path : orphanedRecoveryFiles()) {
+        QString original;
+        QString savedAt;
+        try {
+            const nlohmann::json document =
+                io::readJsonDocument(std::filesystem::path(path.toStdString()), projectType());
+            original = QString::fromStdString(document.value("recoveryOf", ""));
+            savedAt = QString::fromStdString(document.value("savedAt", ""));
+        } catch (const std::exception& error) {
+            log_->appendPlainText(tr("Ignoring an unreadable recovery file: %1")
+                                      .arg(QString::fromUtf8(error.what())));
+            QFile::remove(path);
+            continue;
+        }
+        QMessageBox box(QMessageBox::Question, tr("Recover Unsaved Changes"),
+                        tr("FaceMap Studio did not close properly. Unsaved changes to \"%1\" "
+                           "were saved automatically at %2.\n\nRecover them?")
+                            .arg(displayName(original),
+                                 QDateTime::fromString(savedAt, Qt::ISODate)
+                                     .toString(QLocale().dateTimeFormat(QLocale::ShortFormat))),
+                        QMessageBox::NoButton, this);
+        QPushButton* recover = box.addButton(tr("&Recover"), QMessageBox::AcceptRole);
+        QPushButton* discard = box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
+        box.addButton(tr("&Later"), QMessageBox::RejectRole);
+        box.setDefaultButton(recover);
+        box.exec();
+        if (box.clickedButton() == recover) {
+            return recoverFrom(path);
+        }
+        if (box.clickedButton() == discard) {
+            QFile::remove(path);
+        }
+    }
+    return false;
+}
+
+bool MainWindow::recoverFrom(const QString& recoveryPath) {
+    QString original;
+    try {
+        const nlohmann::json document =
+            io::readJsonDocument(std::filesystem::path(recoveryPath.toStdString()), projectType());
+        model_->load(document, recoveryPath.toStdString());
+        original = QString::fromStdString(document.value("recoveryOf", ""));
+    } catch (const std::exception& error) {
+        reportError(tr("Cannot Recover"), QString::fromUtf8(error.what()));
+        return false;
+    }
+    recoveredChanges_ = true;
+    setCurrentFile(original);
+    QFile::remove(recoveryPath);
+    autosave();  // this process's own recovery file takes over
+    QTimer::singleShot(0, this, &MainWindow::fitToView);
+    statusBar()->showMessage(tr("Recovered unsaved changes to %1").arg(displayName(original)),
+                             8000);
+    return true;
+}
+
+QString MainWindow::outputDirectory() const {
+    if (currentFile_.isEmpty()) {
+        return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+               QStringLiteral("/output");
+    }
+    const QFileInfo info(currentFile_);
+    return info.absolutePath() + "/" + info.completeBaseName() + "-output";
+}
+
+void MainWindow::runPipeline() {
+    startRun({});
+}
+
+void MainWindow::runTo(int node) {
+    startRun({node});
+}
+
+void MainWindow::startRun(const std::vector<pipeline::NodeId>& targets) {
+    if (runner_->isRunning()) {
+        return;
+    }
+    if (graph_->nodeIds().empty()) {
+        statusBar()->showMessage(tr("Nothing to run: add nodes from the palette"), 5000);
+        emit runFinished(false);
+        return;
+    }
+    // A training node about to run again starts a fresh plot; a cached one keeps its curves.
+    for (int id : graph_->nodeIds()) {
+        for (const auto& port : graph_->kindOf(id).outputs) {
+            if (port.type == pipeline::PortType::Parameters &&
+                runner_->evaluator().status(id).state != NodeState::UpToDate) {
+                fitnessPlot_->clear();
+            }
+        }
+    }
+    failedNodes_ = 0;
+    if (!runner_->start(targets, outputDirectory())) {
+        emit runFinished(false);
+        return;
+    }
+    runState_->setText(tr("Running"));
+    statusBar()->showMessage(tr("Running the pipeline..."));
+    log_->appendPlainText(tr("Run started"));
+    updateRunActions();
+}
+
+void MainWindow::cancelRun() {
+    if (runner_->isRunning()) {
+        runner_->cancel();
+        statusBar()->showMessage(tr("Cancelling..."));
+    }
+}
+
+void MainWindow::onRunFinished(bool ok) {
+    updateRunActions();
+    QString message;
+    if (ok) {
+        message = tr("Pipeline finished");
+    } else if (failedNodes_ > 0) {
+        message = tr("Pipeline stopped: %n node(s) failed", nullptr, failedNodes_);
+    } else {
+        message = tr("Pipeline cancelled or incomplete");
+    }
+    runState_->setText(ok ? tr("Up to date") : tr("Stopped"));
+    statusBar()->showMessage(message, 10000);
+    log_->appendPlainText(message);
+    showFaces();
+    emit runFinished(ok);
+}
+
+void MainWindow::showFaces() {
+    // The first face-producing node (by id) is the source, the second the target.
+    std::vector<std::pair<int, pipeline::PortValue>> faces;
+    for (int id : graph_->nodeIds()) {
+        const auto& outputs = graph_->kindOf(id).outputs;
+        for (int port = 0; port < std::ssize(outputs); ++port) {
+            if (outputs[static_cast<std::size_t>(port)].type != pipeline::PortType::Face) {
+                continue;
+            }
+            if (auto value = runner_->evaluator().output(id, port)) {
+                faces.emplace_back(id, *value);
+            }
+        }
+    }
+    const auto show = [this](FaceViewport* viewport, QLabel* caption, const QString& role,
+                             const std::pair<int, pipeline::PortValue>& face) {
+        try {
+            const FaceModel& model = pipeline::faceModelOf(face.second);
+            viewport->setMesh(model.neutral);
+            if (const RegionSet* regions = pipeline::faceRegionsOf(face.second)) {
+                viewport->setRegionColours(*regions);
+            }
+            caption->setText(QStringLiteral("%1: %2 (%3 vertices)")
+                                 .arg(role, QString::fromStdString(
+                                                model.title.empty() ? model.name : model.title))
+                                 .arg(model.vertexCount()));
+        } catch (const std::exception& error) {
+            caption->setText(role + ": " + QString::fromUtf8(error.what()));
+        }
+    };
+    if (!faces.empty()) {
+        show(sourceViewport_, sourceCaption_, tr("Source"), faces[0]);
+    }
+    if (faces.size() > 1) {
+        show(targetViewport_, targetCaption_, tr("Target"), faces[1]);
+    }
+}
+
+void MainWindow::updateRunActions() {
+    const bool running = runner_->isRunning();
+    const bool paused = runner_->isPaused();
+    run_->setEnabled(!running);
+    runSelected_->setEnabled(!running);
+    cancel_->setEnabled(running);
+    pause_->setEnabled(running);
+    pause_->setText(paused ? tr("&Resume") : tr("&Pause"));
+    pauseButton_->setEnabled(running && !paused);
+    resumeButton_->setEnabled(running && paused);
+    stopButton_->setEnabled(running);
+    new_->setEnabled(!running);
+    open_->setEnabled(!running);
+}
+
+void MainWindow::fitToView() {
+    view_->fitToView();
+}
+
+QString MainWindow::provenanceHtml() const {
+    QString html;
+    const QDir faces(QString::fromStdString((resources_ / "faces").string()));
+    for (const QString& name : faces.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
+        const QDir folder(faces.filePath(name));
+        for (const QString& notice :
+             folder.entryList({QStringLiteral("NOTICE*")}, QDir::Files, QDir::Name)) {
+            QFile file(folder.filePath(notice));
+            if (file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+                html += QStringLiteral("<h4>%1</h4><pre style='white-space: pre-wrap'>%2</pre>")
+                            .arg(name.toHtmlEscaped(),
+                                 QString::fromUtf8(file.readAll()).toHtmlEscaped());
+            }
+        }
+    }
+    return html.isEmpty() ? tr("<p><i>No face NOTICE files were found in %1.</i></p>")
+                                .arg(faces.absolutePath().toHtmlEscaped())
+                          : html;
+}
+
+void MainWindow::showAbout() {
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("About FaceMap Studio"));
+    auto* text = new QTextBrowser(&dialog);
+    text->setOpenExternalLinks(true);
+    text->setHtml(tr("<h2>FaceMap Studio %1</h2>"
+                     "<p>Facial expression cloning with fuzzy membership functions: lay out "
+                     "the cloning pipeline as nodes, run it, watch the training and review the "
+                     "mappings.</p><p>Built with Qt %2.</p><h3>The faces and where they come "
+                     "from</h3>")
+                      .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())) +
+                  provenanceHtml());
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    auto* layout = new QVBoxLayout(&dialog);
+    layout->addWidget(text);
+    layout->addWidget(buttons);
+    dialog.resize(640, 560);
+    dialog.exec();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (runner_->isRunning()) {
+        if (interactive_ &&
+            QMessageBox::question(this, tr("Pipeline Running"),
+                                  tr("The pipeline is still running. Stop it and quit?")) !=
+                QMessageBox::Yes) {
+            event->ignore();
+            return;
+        }
+        runner_->cancel();
+        runner_->waitForFinished();
+    }
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    writeSettings();
+    QFile::remove(recoveryFile());
+    event->accept();
+}
+
+}  // namespace fm::ui

@@ -28,21 +28,19 @@ class DatFile {
   public:
     explicit DatFile(const std::filesystem::path& path)
         : name_(path.string()), text_(readFile(path)) {
-        std::size_t start = 0;
-        long line = 1;
-        while (start <= text_.size()) {
-            std::size_t end = text_.find('\n', start);
-            if (end == std::string::npos) {
-                end = text_.size();
-            }
-            Record record{line, split(std::string_view(text_).substr(start, end - start))};
+        // A final newline ends the last line rather than starting an empty one.
+        std::string_view rest(text_);
+        long line = 0;
+        while (!rest.empty()) {
+            ++line;
+            const std::size_t end = rest.find('\n');
+            Record record{line, split(rest.substr(0, end))};
             if (!record.tokens.empty()) {
                 records_.push_back(std::move(record));
             }
-            lastLine_ = line;
-            start = end + 1;
-            ++line;
+            rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
         }
+        lastLine_ = line;
     }
 
     [[nodiscard]] const std::string& name() const { return name_; }
@@ -299,19 +297,27 @@ std::vector<WatersExpressionMacro> readMacros(const std::filesystem::path& path,
     return macros;
 }
 
-// Which side of the subject a muscle is on, from its insertion (+X is the subject's left).
-std::string sideOf(const WatersMuscleShape& muscle) {
+// The parameter description: the muscle and the subject's side it is on (+X is the
+// subject's left), since Waters' Left_/Right_ prefixes name the viewer's side.
+std::string describeMuscle(const WatersMuscleShape& muscle) {
+    std::string text = muscle.name;
+    std::string prefix;
+    for (const char* side : {"Left_", "Right_"}) {
+        if (text.starts_with(side)) {
+            prefix = side;
+            text.erase(0, prefix.size());
+        }
+    }
+    std::replace(text.begin(), text.end(), '_', ' ');
     const double x = muscle.insertion.x();
     if (std::abs(x) <= kMidlineTolerance) {
-        return "midline";
+        return text + " on the midline";
     }
-    return x > 0.0 ? "subject's left (x > 0)" : "subject's right (x < 0)";
-}
-
-std::string readableName(const std::string& name) {
-    std::string text = name;
-    std::replace(text.begin(), text.end(), '_', ' ');
-    return text;
+    text += x > 0.0 ? " on the subject's left (x > 0" : " on the subject's right (x < 0";
+    if (!prefix.empty()) {
+        text += "; the file's '" + prefix.substr(0, prefix.size() - 1) + "' is the viewer's";
+    }
+    return text + ")";
 }
 
 double smoothStep(double edge0, double edge1, double x) {
@@ -467,7 +473,7 @@ WatersFace readWatersFace(const std::filesystem::path& path, const WatersReadOpt
         parameter.minimum = 0.0;
         parameter.maximum = 1.0;
         parameter.group = "muscle";
-        parameter.description = readableName(muscle.name) + ", " + sideOf(muscle);
+        parameter.description = describeMuscle(muscle);
         model.parameters.push_back(parameter);
         model.deformers.push_back(
             std::make_unique<WatersMuscleDeformer>(static_cast<int>(m), muscle, variant));

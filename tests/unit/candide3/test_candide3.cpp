@@ -106,7 +106,8 @@ std::vector<FileUnit> fileUnits(const std::string& listHeader) {
 }
 
 std::filesystem::path scratch(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / "facemap-test-candide3";
+    // Inside this build folder, so test runs of other builds never share the files.
+    const auto dir = std::filesystem::path(FACEMAP_BINARY_DIR) / "test-scratch" / "candide3";
     std::filesystem::create_directories(dir);
     return dir / name;
 }

@@ -41,7 +41,8 @@ const fm::PluginRefusal* findRefusal(const fm::PluginManager& manager,
 
 // A fresh, empty folder for one test.
 std::filesystem::path freshFolder(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / "facemap-test-plugins" / name;
+    // Inside this build folder, so test runs of other builds never share the files.
+    const auto dir = std::filesystem::path(FACEMAP_BINARY_DIR) / "test-scratch" / "plugins" / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

@@ -6,5 +6,5 @@ facemap_library(facemap_io
 add_library(FaceMap::io ALIAS facemap_io)
 target_sources(facemap_io PRIVATE src/waters.cpp)
 # glTF morph targets (assimp) and OBJ sets (OpenMesh): the blendshape-rig plugin's formats.
-target_sources(facemap_io PRIVATE src/gltf_morph.cpp src/obj_set.cpp)
+target_sources(facemap_io PRIVATE src/gltf_morph.cpp src/obj_set.cpp src/openmesh_obj.cpp)
 target_link_libraries(facemap_io PRIVATE assimp::assimp OpenMeshCore)

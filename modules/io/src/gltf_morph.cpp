@@ -36,10 +36,15 @@ std::uint32_t readUint32(std::string_view bytes, std::uint64_t offset) {
 }
 
 std::string chunkTypeName(std::uint32_t type) {
+    static const char* hex = "0123456789ABCDEF";
     std::string name;
     for (int i = 0; i < 4; ++i) {
-        const auto c = static_cast<char>((type >> (8 * i)) & 0xFF);
-        name += (c >= 32 && c < 127) ? std::string(1, c) : "\\x" + std::to_string(c & 0xFF);
+        const auto c = static_cast<unsigned char>((type >> (8 * i)) & 0xFF);
+        if (c >= 32 && c < 127) {
+            name += static_cast<char>(c);
+        } else {
+            name += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+        }
     }
     return name;
 }
@@ -202,6 +207,29 @@ bool hasTriangles(const aiMesh& mesh) {
     return (mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) != 0;
 }
 
+// In a .glb, buffer 0 without a uri is the BIN chunk; it must be there and large enough.
+void checkGlbBuffer(const nlohmann::json& gltf, const GlbContainer& container,
+                    const std::string& origin) {
+    if (!gltf.is_object() || !gltf.contains("buffers") || !gltf["buffers"].is_array() ||
+        gltf["buffers"].empty() || !gltf["buffers"][0].is_object() ||
+        gltf["buffers"][0].contains("uri")) {
+        return;
+    }
+    const std::uint64_t chunkEnd = container.jsonOffset + container.json.size();
+    if (container.binaryOffset == 0) {  // no BIN chunk
+        throw Error::atByte(origin, static_cast<std::int64_t>(chunkEnd),
+                            "buffer 0 has no uri, so the GLB needs a 'BIN' chunk here; "
+                            "there is none");
+    }
+    const nlohmann::json length = gltf["buffers"][0].value("byteLength", nlohmann::json());
+    if (length.is_number_unsigned() && length.get<std::uint64_t>() > container.binary.size()) {
+        throw Error::atByte(origin, static_cast<std::int64_t>(container.binaryOffset - 8),
+                            "the 'BIN' chunk holds " + std::to_string(container.binary.size()) +
+                                " bytes, buffer 0 declares " +
+                                std::to_string(length.get<std::uint64_t>()));
+    }
+}
+
 }  // namespace
 
 GlbContainer checkGlbContainer(std::string_view bytes, const std::string& origin) {
@@ -301,6 +329,7 @@ FaceModel readGltfMorphFace(const std::filesystem::path& path, const ProgressCal
     if (isGlbFile(path)) {
         const GlbContainer container = checkGlbContainer(bytes, origin);
         gltf = parseGltfJson(container.json, origin, container.jsonOffset, bytes);
+        checkGlbBuffer(gltf, container, origin);
     } else {
         gltf = parseGltfJson(bytes, origin, std::nullopt, bytes);
     }

@@ -1,9 +1,5 @@
 #include "facemap/io/obj_set.hpp"
 
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Core/System/omstream.hh>
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -13,16 +9,11 @@
 
 #include "facemap/core/error.hpp"
 #include "facemap/io/files.hpp"
+#include "openmesh_obj.hpp"
 
 namespace fm::io {
 
 namespace {
-
-struct DoubleTraits : public OpenMesh::DefaultTraits {
-    using Point = OpenMesh::Vec3d;
-    using Normal = OpenMesh::Vec3d;
-};
-using OpenMeshPolygons = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
 
 // What the line scan finds in one OBJ file.
 struct ObjScan {
@@ -180,6 +171,9 @@ class ObjScanner {
 
     int corner(std::string_view word) const {
         const std::size_t slash = word.find('/');
+        if (slash == 0) {
+            fail("malformed face corner '" + std::string(word) + "': no vertex index");
+        }
         const int vertex = index(word.substr(0, slash), result_.vertices.size(), "vertex");
         if (slash == std::string_view::npos) {
             return vertex;
@@ -208,29 +202,6 @@ class ObjScanner {
     std::size_t textureCount_ = 0;
     std::size_t normalCount_ = 0;
     ObjScan result_;
-};
-
-// OpenMesh reports through its own streams; FaceMap reports what matters itself.
-class QuietOpenMesh {
-  public:
-    QuietOpenMesh() : errors_(omerr().is_enabled()), log_(omlog().is_enabled()) {
-        omerr().disable();
-        omlog().disable();
-    }
-    ~QuietOpenMesh() {
-        if (errors_) {
-            omerr().enable();
-        }
-        if (log_) {
-            omlog().enable();
-        }
-    }
-    QuietOpenMesh(const QuietOpenMesh&) = delete;
-    QuietOpenMesh& operator=(const QuietOpenMesh&) = delete;
-
-  private:
-    bool errors_;
-    bool log_;
 };
 
 bool sameCycle(const std::vector<int>& a, const std::vector<int>& b) {
@@ -343,27 +314,20 @@ ObjMesh readObjMesh(const std::filesystem::path& path) {
         throw Error::inFile(origin, "the OBJ file has no vertices");
     }
 
-    OpenMeshPolygons polygons;
-    bool read = false;
-    {
-        const QuietOpenMesh quiet;
-        OpenMesh::IO::Options options;
-        read = OpenMesh::IO::read_mesh(polygons, origin, options);
-    }
-    if (!read) {
+    detail::OpenMeshObj polygons;
+    if (!detail::readObjWithOpenMesh(origin, polygons)) {
         throw Error::inFile(origin, "OpenMesh cannot read the OBJ file");
     }
     const std::size_t count = scan.vertices.size();
-    if (polygons.n_vertices() < count) {
-        throw Error::inFile(origin, "OpenMesh read " + std::to_string(polygons.n_vertices()) +
+    if (polygons.vertices.size() < count) {
+        throw Error::inFile(origin, "OpenMesh read " + std::to_string(polygons.vertices.size()) +
                                         " vertices, the file has " + std::to_string(count));
     }
 
     ObjMesh result;
     result.mesh.vertices.resize(static_cast<Eigen::Index>(count), 3);
     for (std::size_t v = 0; v < count; ++v) {
-        const auto handle = OpenMesh::VertexHandle(static_cast<int>(v));
-        const OpenMesh::Vec3d& p = polygons.point(handle);
+        const Eigen::Vector3d& p = polygons.vertices[v];
         // OpenMesh keeps the file's vertex order: vertex v must be the file's v-th, as parsed
         // in single precision.
         for (int c = 0; c < 3; ++c) {
@@ -373,22 +337,19 @@ ObjMesh readObjMesh(const std::filesystem::path& path) {
                                      "order is not the file's");
             }
         }
-        result.mesh.vertices.row(static_cast<Eigen::Index>(v)) << p[0], p[1], p[2];
+        result.mesh.vertices.row(static_cast<Eigen::Index>(v)) = p.transpose();
     }
 
-    bool kept = polygons.n_vertices() == count && polygons.n_faces() == scan.polygons.size();
+    bool kept = polygons.vertices.size() == count && polygons.faces.size() == scan.polygons.size();
     for (std::size_t f = 0; kept && f < scan.polygons.size(); ++f) {
-        std::vector<int> corners;
-        for (const auto vertex : polygons.fv_range(OpenMesh::FaceHandle(static_cast<int>(f)))) {
-            corners.push_back(vertex.idx());
-        }
-        kept = sameCycle(scan.polygons[f], corners);
+        kept = sameCycle(scan.polygons[f], polygons.faces[f]);
     }
     if (!kept) {
         result.topologyNote =
             "OpenMesh could not keep this file's faces as a manifold halfedge mesh (it read " +
-            std::to_string(polygons.n_faces()) + " of " + std::to_string(scan.polygons.size()) +
-            " faces and " + std::to_string(polygons.n_vertices()) + " of " + std::to_string(count) +
+            std::to_string(polygons.faces.size()) + " of " + std::to_string(scan.polygons.size()) +
+            " faces and " + std::to_string(polygons.vertices.size()) + " of " +
+            std::to_string(count) +
             " vertices, duplicating or dropping some); the faces are taken as the file writes "
             "them";
     }

@@ -410,6 +410,15 @@ TEST(GltfErrors, CorruptedChunkHeaderNamesItsOffset) {
     error = errorReading(path);
     EXPECT_EQ(error.where().byteOffset, 16) << error.what();
 
+    // The BIN chunk's type is corrupted: it becomes an unknown chunk and the buffer is gone.
+    bytes = raw().bytes();
+    std::uint32_t jsonLength = 0;
+    std::memcpy(&jsonLength, bytes.data() + 12, 4);
+    bytes[20 + jsonLength + 4] = 'Q';
+    writeBytes(path, bytes);
+    error = errorReading(path);
+    EXPECT_EQ(error.where().byteOffset, 20 + jsonLength) << error.what();
+
     // Garbage inside the JSON text: the byte offset of the bad character in the file.
     bytes = patched(raw().bytes(), "\"asset\":", "\"asset\"#");
     writeBytes(path, bytes);

@@ -22,7 +22,13 @@
 // canonical frame (+Y up, +Z out of the face, +X the viewer's right), so no rotation is
 // applied; on the ARKit head the nose tip (vertex 297) has the largest z of the skin and the
 // *Left targets move vertices with x > 0 (the subject's left). Node transforms are applied
-// (positions affinely, deltas by the linear part); units are never changed by FaceMap itself.
+// (positions affinely, deltas by the linear part; a mesh shown by several nodes is read once,
+// with the first node's transform); FaceMap itself never rescales.
+//
+// assimp accepts some broken files silently (a target accessor of the wrong count leaves the
+// target at the neutral; an index out of range drops its triangle), so the vertex, triangle
+// and target counts assimp read are compared with the JSON's accessors: a mismatch throws
+// fm::Error naming the file and the JSON pointer (e.g. /meshes/0/primitives/0/indices).
 //
 // Errors. A .glb's container is checked before assimp sees it (magic "glTF", version 2, the
 // header's total length against the file size, each chunk's 8-byte header, length, 4-byte

@@ -2,6 +2,9 @@ add_executable(facemap main.cpp cli_context.cpp
   cmd_info.cpp cmd_extract.cpp cmd_plugins.cpp)
 target_compile_definitions(facemap PRIVATE FACEMAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(facemap PRIVATE FaceMap::plugin FaceMap::io CLI11::CLI11 facemap_warnings)
+# The mapping engine: facemap cluster, facemap map.
+target_sources(facemap PRIVATE cmd_cluster.cpp cmd_map.cpp)
+target_link_libraries(facemap PRIVATE FaceMap::fec_io)
 # PSO training: facemap train, facemap experiment.
 target_sources(facemap PRIVATE cmd_train.cpp training_support.cpp)
 target_link_libraries(facemap PRIVATE FaceMap::training)

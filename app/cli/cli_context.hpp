@@ -31,6 +31,8 @@ private:
 void addInfoCommand(CLI::App& app, CliContext& context);
 void addExtractCommand(CLI::App& app, CliContext& context);
 void addPluginsCommand(CLI::App& app, CliContext& context);
+void addClusterCommand(CLI::App& app, CliContext& context);
+void addMapCommand(CLI::App& app, CliContext& context);
 void addTrainCommand(CLI::App& app, CliContext& context);
 
 }  // namespace fm::cli

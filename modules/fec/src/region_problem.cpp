@@ -990,6 +990,67 @@ const Eigen::VectorXd& RegionProblem::targetParameters(int listEntry) const {
     return data_->target.parameters.at(static_cast<std::size_t>(listEntry));
 }
 
+std::vector<std::vector<int>> RegionProblem::indistinguishableExpressions(Side side) const {
+    const detail::FaceData& face = side == Side::Source ? data_->source : data_->target;
+    const int S = face.vertexCount;
+    const int E = face.expressionCount;
+    // Vertices with identical descriptors s_i get identical rows of W whatever the weights
+    // and radii, so only the sum of their movements over each such class can matter.
+    std::vector<int> classOf(static_cast<std::size_t>(S), -1);
+    int classes = 0;
+    for (int i = 0; i < S; ++i) {
+        if (classOf[static_cast<std::size_t>(i)] >= 0) {
+            continue;
+        }
+        classOf[static_cast<std::size_t>(i)] = classes;
+        const double* si =
+            face.descriptors.data() + static_cast<std::ptrdiff_t>(i) * kMembershipFunctions;
+        for (int k = i + 1; k < S; ++k) {
+            const double* sk =
+                face.descriptors.data() + static_cast<std::ptrdiff_t>(k) * kMembershipFunctions;
+            if (classOf[static_cast<std::size_t>(k)] < 0 &&
+                std::equal(si, si + kMembershipFunctions, sk)) {
+                classOf[static_cast<std::size_t>(k)] = classes;
+            }
+        }
+        ++classes;
+    }
+    const std::size_t length = static_cast<std::size_t>(classes) * kMovementFunctions;
+    std::vector<double> profiles(static_cast<std::size_t>(E) * length, 0.0);
+    for (int j = 0; j < E; ++j) {
+        for (int i = 0; i < S; ++i) {
+            const double* dyn = face.movement.data() +
+                                (static_cast<std::ptrdiff_t>(j) * S + i) * kMovementFunctions;
+            double* profile =
+                profiles.data() + static_cast<std::size_t>(j) * length +
+                static_cast<std::size_t>(classOf[static_cast<std::size_t>(i)]) * kMovementFunctions;
+            for (int k = 0; k < kMovementFunctions; ++k) {
+                profile[k] += dyn[k];
+            }
+        }
+    }
+    std::vector<int> group(static_cast<std::size_t>(E), -1);
+    std::vector<std::vector<int>> groups;
+    for (int j = 0; j < E; ++j) {
+        if (group[static_cast<std::size_t>(j)] >= 0) {
+            continue;
+        }
+        const double* a = profiles.data() + static_cast<std::size_t>(j) * length;
+        std::vector<int> members{j};
+        for (int k = j + 1; k < E; ++k) {
+            const double* b = profiles.data() + static_cast<std::size_t>(k) * length;
+            if (group[static_cast<std::size_t>(k)] < 0 && std::equal(a, a + length, b)) {
+                group[static_cast<std::size_t>(k)] = static_cast<int>(groups.size());
+                members.push_back(k);
+            }
+        }
+        if (members.size() > 1) {
+            groups.push_back(std::move(members));
+        }
+    }
+    return groups;
+}
+
 StaticWeights staticWeights(const RowMatrix& weightedSource, const RowMatrix& weightedTarget,
                             const RowMatrix& centres) {
     const Eigen::Index dims = centres.cols();

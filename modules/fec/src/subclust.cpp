@@ -102,8 +102,11 @@ int argMax(const double* values, int n, double& maximum) noexcept {
 template <int StaticDims>
 void clusterImpl(const double* columns, int n, int stride, const ClusterGeometry& geometry,
                  const ClusterShape& shape, double* potential, double* initial,
-                 std::vector<int>& centres) {
+                 std::vector<int>& centres, std::vector<double>* accepted) {
     centres.clear();
+    if (accepted != nullptr) {
+        accepted->clear();
+    }
     if (n == 0) {
         return;
     }
@@ -130,6 +133,9 @@ void clusterImpl(const double* columns, int n, int stride, const ClusterGeometry
         }
         if (accept) {
             centres.push_back(candidate);
+            if (accepted != nullptr) {
+                accepted->push_back(maximum);
+            }
             revisePotentials<StaticDims>(columns, n, stride, geometry, candidate, maximum,
                                          potential);
         } else {
@@ -143,16 +149,19 @@ void clusterImpl(const double* columns, int n, int stride, const ClusterGeometry
 
 void clusterColumns(const double* columns, int n, int stride, const ClusterGeometry& geometry,
                     const ClusterShape& shape, double* potential, double* initial,
-                    std::vector<int>& centres) {
+                    std::vector<int>& centres, std::vector<double>* accepted) {
     switch (geometry.dims) {
         case 2:
-            clusterImpl<2>(columns, n, stride, geometry, shape, potential, initial, centres);
+            clusterImpl<2>(columns, n, stride, geometry, shape, potential, initial, centres,
+                           accepted);
             break;
         case 17:
-            clusterImpl<17>(columns, n, stride, geometry, shape, potential, initial, centres);
+            clusterImpl<17>(columns, n, stride, geometry, shape, potential, initial, centres,
+                            accepted);
             break;
         default:
-            clusterImpl<-1>(columns, n, stride, geometry, shape, potential, initial, centres);
+            clusterImpl<-1>(columns, n, stride, geometry, shape, potential, initial, centres,
+                            accepted);
             break;
     }
 }
@@ -279,7 +288,7 @@ SubclustResult subtractiveClustering(const RowMatrix& data, const SubclustOption
     SubclustResult result;
     result.centreRows.reserve(static_cast<std::size_t>(n));
     detail::clusterColumns(columns.data(), n, stride, geometry, options.shape, potential.data(),
-                           initial.data(), result.centreRows);
+                           initial.data(), result.centreRows, &result.acceptedPotentials);
     result.initialPotentials = Eigen::Map<const Eigen::VectorXd>(initial.data(), n);
     result.finalPotentials = Eigen::Map<const Eigen::VectorXd>(potential.data(), n);
     result.centres.resize(static_cast<Eigen::Index>(result.centreRows.size()), dims);

@@ -26,9 +26,10 @@ struct ClusterGeometry {
 
 // Runs the clustering. `potential` (n) receives the final potentials, `initial` (n, may be
 // null) the initial ones; `centres` is cleared and receives the centre rows in the order found
-// (it never grows beyond n, so reserving n avoids any allocation).
+// (it never grows beyond n, so reserving n avoids any allocation); `accepted` (may be null)
+// the potential of each centre when it was accepted.
 void clusterColumns(const double* columns, int n, int stride, const ClusterGeometry& geometry,
                     const ClusterShape& shape, double* potential, double* initial,
-                    std::vector<int>& centres);
+                    std::vector<int>& centres, std::vector<double>* accepted = nullptr);
 
 }  // namespace fm::fec::detail

@@ -116,6 +116,8 @@ struct FaceRegionSummary {
     double noiseThreshold = 0.0;                // tau
 };
 
+enum class Side { Source, Target };
+
 class RegionProblem {
   public:
     // Throws fm::Error with a clear message for an empty region, a vertex id outside the
@@ -153,6 +155,12 @@ class RegionProblem {
     [[nodiscard]] const std::vector<std::string>& targetParameterNames() const;
     [[nodiscard]] const Eigen::VectorXd& sourceParameters(int listEntry) const;
     [[nodiscard]] const Eigen::VectorXd& targetParameters(int listEntry) const;
+
+    // Groups of list entries (ascending, groups of two or more) that no parameters can tell
+    // apart: their 11 movement memberships agree at every active vertex, up to exchanges
+    // between vertices whose descriptors s_i are identical (those always share a row of W).
+    // A face mapped onto itself loses all but the first of each group.
+    [[nodiscard]] std::vector<std::vector<int>> indistinguishableExpressions(Side side) const;
 
   private:
     std::shared_ptr<const detail::ProblemData> data_;

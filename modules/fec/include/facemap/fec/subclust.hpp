@@ -36,8 +36,9 @@ struct SubclustOptions {
 };
 
 struct SubclustResult {
-    std::vector<int> centreRows;  // data row of each centre, in the order found
-    RowMatrix centres;            // those rows, copied exactly
+    std::vector<int> centreRows;             // data row of each centre, in the order found
+    RowMatrix centres;                       // those rows, copied exactly
+    std::vector<double> acceptedPotentials;  // each centre's potential when it was accepted
     Eigen::VectorXd initialPotentials;
     Eigen::VectorXd finalPotentials;  // after the last revision / rejection
 };

@@ -8,4 +8,10 @@ target_link_libraries(facemap PRIVATE FaceMap::fec_io)
 # PSO training: facemap train, facemap experiment.
 target_sources(facemap PRIVATE cmd_train.cpp training_support.cpp)
 target_link_libraries(facemap PRIVATE FaceMap::training)
+# `facemap render` needs VTK, so it exists only in GUI builds.
+if(TARGET FaceMap::render)
+  target_sources(facemap PRIVATE cmd_render.cpp)
+  target_link_libraries(facemap PRIVATE FaceMap::render)
+  target_compile_definitions(facemap PRIVATE FACEMAP_HAVE_RENDER)
+endif()
 install(TARGETS facemap RUNTIME DESTINATION bin)

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
     fm::cli::addClusterCommand(app, context);
     fm::cli::addMapCommand(app, context);
     fm::cli::addTrainCommand(app, context);
+#ifdef FACEMAP_HAVE_RENDER
+    fm::cli::addRenderCommand(app, context);
+#endif
 
     try {
         app.parse(argc, argv);

@@ -68,9 +68,15 @@ struct FaceScene::Impl {
     std::vector<int> highlighted;
 
     vtkNew<vtkRenderer> renderer;
-    vtkNew<vtkPoints> points;  // shared by the surface and the vertex dots
+    vtkNew<vtkPoints> points;
+    // Dots sit a little in front of the surface along the normal: at the same depth, square
+    // point sprites on a sloping triangle are half hidden by it.
+    vtkNew<vtkPoints> dotPoints;
+    Positions normalRows;
+    double lift = 0.0;  // 0.4% of the bounding-box diagonal
     vtkNew<vtkFloatArray> normals;
     vtkNew<vtkUnsignedCharArray> colourArray;
+    vtkNew<vtkUnsignedCharArray> dotColourArray;
     Layer surface;
     Layer dots;
     Layer glyphs;
@@ -94,7 +100,11 @@ struct FaceScene::Impl {
         surface.actor->GetProperty()->BackfaceCullingOff();
         surface.actor->GetProperty()->SetInterpolationToGouraud();
 
-        dots.data->SetPoints(points);
+        dotColourArray->SetNumberOfComponents(3);
+        dots.data->SetPoints(dotPoints);
+        dots.data->GetPointData()->SetScalars(dotColourArray);
+        dots.mapper->SetScalarModeToUsePointData();
+        dots.mapper->SetColorModeToDirectScalars();
         dots.mapper->ScalarVisibilityOff();
         dots.actor->GetProperty()->LightingOff();
         dots.actor->VisibilityOff();
@@ -168,13 +178,19 @@ struct FaceScene::Impl {
             points->SetPoint(i, positions(i, 0), positions(i, 1), positions(i, 2));
         }
         points->Modified();
-        const Positions n = vertexNormals(positions, orientation.triangles);
+        normalRows = vertexNormals(positions, orientation.triangles);
+        lift = count() > 0 ? 0.004 * bounds().diagonal().norm() : 0.0;
+        const Positions& n = normalRows;
         normals->SetNumberOfTuples(count());
+        dotPoints->SetNumberOfPoints(count());
         for (int i = 0; i < count(); ++i) {
             const float tuple[3] = {static_cast<float>(n(i, 0)), static_cast<float>(n(i, 1)),
                                     static_cast<float>(n(i, 2))};
             normals->SetTypedTuple(i, tuple);
+            const Eigen::Vector3d lifted = liftedPosition(i);
+            dotPoints->SetPoint(i, lifted.data());
         }
+        dotPoints->Modified();
         normals->Modified();
         surface.data->Modified();
         dots.data->Modified();
@@ -184,10 +200,19 @@ struct FaceScene::Impl {
 
     void updateColours() {
         colourArray->SetNumberOfTuples(count());
+        dotColourArray->SetNumberOfTuples(count());
         for (int i = 0; i < count(); ++i) {
-            colourArray->SetTypedTuple(i, colours[static_cast<std::size_t>(i)].data());
+            const Colour& colour = colours[static_cast<std::size_t>(i)];
+            colourArray->SetTypedTuple(i, colour.data());
+            // Darker by 40%: visible on a surface of the same colour.
+            const unsigned char dark[3] = {static_cast<unsigned char>(colour[0] * 3 / 5),
+                                           static_cast<unsigned char>(colour[1] * 3 / 5),
+                                           static_cast<unsigned char>(colour[2] * 3 / 5)};
+            dotColourArray->SetTypedTuple(i, dark);
         }
         colourArray->Modified();
+        dotColourArray->Modified();
+        dots.data->Modified();
         surface.data->Modified();
     }
 
@@ -221,12 +246,17 @@ struct FaceScene::Impl {
         }
         vtkNew<vtkPoints> marks;
         for (int id : highlighted) {
-            marks->InsertNextPoint(positions(id, 0), positions(id, 1), positions(id, 2));
+            const Eigen::Vector3d lifted = liftedPosition(id);
+            marks->InsertNextPoint(lifted.data());
         }
         highlights.data->SetPoints(marks);
         highlights.data->SetVerts(vertexCells(marks->GetNumberOfPoints()));
         highlights.data->Modified();
         highlights.actor->VisibilityOn();
+    }
+
+    [[nodiscard]] Eigen::Vector3d liftedPosition(int vertex) const {
+        return positions.row(vertex).transpose() + lift * normalRows.row(vertex).transpose();
     }
 
     [[nodiscard]] Eigen::AlignedBox3d bounds() const {
@@ -333,11 +363,15 @@ void FaceScene::setDisplacements(const Positions& displacements, double scale, C
     d.updateGlyphs();
 }
 
-void FaceScene::setVertexPointsVisible(bool visible, double pointSize, Colour colour) {
+void FaceScene::setVertexPointsVisible(bool visible, double pointSize,
+                                       std::optional<Colour> colour) {
     Impl& d = *impl_;
     d.dots.actor->SetVisibility(visible);
     d.dots.actor->GetProperty()->SetPointSize(static_cast<float>(pointSize));
-    setRgb(d.dots.actor->GetProperty(), colour);
+    d.dots.mapper->SetScalarVisibility(!colour.has_value());
+    if (colour) {
+        setRgb(d.dots.actor->GetProperty(), *colour);
+    }
 }
 
 void FaceScene::setHighlightedVertices(const std::vector<int>& vertices, Colour colour,

@@ -59,8 +59,11 @@ class FaceScene {
     // Line glyphs from each vertex to vertex + scale * displacement; empty matrix hides them.
     void setDisplacements(const Positions& displacements, double scale = 1.0,
                           Colour colour = {250, 250, 250});
-    // Every vertex as a dot (CANDIDE-3 has vertices no triangle uses: they show here).
-    void setVertexPointsVisible(bool visible, double pointSize = 4.0, Colour colour = {20, 20, 20});
+    // Every vertex as a dot (CANDIDE-3 has vertices no triangle uses: they show here), in
+    // `colour`, or with no colour in its vertex colour darkened so it stands out on the surface
+    // (labelled vertices then read clearly even where colours blend across triangles).
+    void setVertexPointsVisible(bool visible, double pointSize = 4.0,
+                                std::optional<Colour> colour = Colour{20, 20, 20});
     // Larger dots on chosen vertices (a picked vertex, a region being labelled).
     void setHighlightedVertices(const std::vector<int>& vertices, Colour colour = {255, 40, 40},
                                 double pointSize = 9.0);

@@ -146,6 +146,16 @@ TEST(WatersFace, MidlineIsWeldedWithoutDuplicates) {
         }
     }
     EXPECT_GT(midlineEdges, 20);
+    // Mirrored triangles have their winding reversed: no directed edge is used twice, so
+    // the two halves (and the welded seam) face the same way.
+    std::set<std::pair<int, int>> directed;
+    for (const fm::Triangle& t : model.neutral.triangles) {
+        for (int c = 0; c < 3; ++c) {
+            const std::pair<int, int> edge{t[static_cast<std::size_t>(c)],
+                                           t[static_cast<std::size_t>((c + 1) % 3)]};
+            EXPECT_TRUE(directed.insert(edge).second) << edge.first << "->" << edge.second;
+        }
+    }
 }
 
 TEST(WatersFace, MusclesComeInMirroredPairsAndNameTheSubjectsSide) {

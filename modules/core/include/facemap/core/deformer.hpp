@@ -77,10 +77,15 @@ enum class WatersVariant {
     // (If the zone ends before the insertion, Rf <= L, the plateau ends at Rs instead of L.)
     // At v = 1 a vertex on the axis at the insertion moves by kSimpleFaceShortening * L, and
     // no vertex moves by more than that fraction of its distance to the bone, so none passes
-    // the attachment. Why the default: rendered at full contraction the zygomatic major lifts
-    // the mouth corner towards the cheekbone (a smile) and the frontalis lifts the brow,
-    // whereas the published form, with muscle.dat's small fallStart (0.1 .. 0.5), moves the
-    // skin next to the bone by about one unit and the mouth corner by only about 0.24.
+    // the attachment; the pull fades to 0 at both edges of the zone, so it never jumps.
+    // Why the default: Waters' face rendered with each muscle at 1 in both variants. Here the
+    // zygomatic major lifts the mouth corner up and out by 0.99 (a half smile), the angular
+    // depressor pulls it down by 0.88, the frontalis muscles raise the brow by about 0.68 and
+    // the labii nasi raise the upper lip, each largest at the insertion. The published form,
+    // with muscle.dat's small fallStart (0.1 .. 0.5), moves the skin next to the bone most
+    // (0.79 .. 0.96): the mouth corner moves only 0.24 while the cheek under the cheekbone
+    // moves 0.89, the forehead rises instead of the brow, and the corrugator and secondary
+    // frontalis pinch the skin into a point at the nasal bridge.
     SimpleFace,
     // The 1987 formula as published: unit pull towards the attachment, times cos(theta),
     // times a radial fall-off rising to 1 at Rs and back to 0 at Rf:

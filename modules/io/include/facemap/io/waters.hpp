@@ -72,7 +72,7 @@ struct WatersJaw {
     // the depth of the face's rear edge beside the ear (file vertex 58 is (-4.295, 0.021,
     // 2.17)), where the jaw's hinge sits.
     static constexpr std::array<double, 3> kPivot{0.0, -0.5, 2.3};
-    // Rotation at parameter value 1: the lower lip then drops by about 1.35 units (the mouth
+    // Rotation at parameter value 1: the lower lip then drops by about 1.3 units (the mouth
     // is 3.14 wide), a wide-open mouth.
     static constexpr double kMaxAngleDegrees = 12.0;
 };

@@ -18,22 +18,27 @@ using Double4 = double __attribute__((vector_size(32)));
 using Int4 = std::int64_t __attribute__((vector_size(32)));
 using UInt4 = std::uint64_t __attribute__((vector_size(32)));
 
-inline Double4 load4(const double* p) noexcept {
+#define FACEMAP_ALWAYS_INLINE inline __attribute__((always_inline))
+// The hot loops are compiled twice, for AVX2 and for baseline x86-64, and picked at run time;
+// with contraction off both give the same bits.
+#define FACEMAP_HOT __attribute__((target_clones("avx2", "default")))
+
+FACEMAP_ALWAYS_INLINE Double4 load4(const double* p) noexcept {
     Double4 v;
     std::memcpy(&v, p, sizeof v);
     return v;
 }
 
-inline void store4(double* p, Double4 v) noexcept {
+FACEMAP_ALWAYS_INLINE void store4(double* p, Double4 v) noexcept {
     std::memcpy(p, &v, sizeof v);
 }
 
-inline Double4 broadcast4(double x) noexcept {
+FACEMAP_ALWAYS_INLINE Double4 broadcast4(double x) noexcept {
     return Double4{x, x, x, x};
 }
 
 // exp(x) for x <= 0 (x = -inf gives 0).
-inline Double4 expNonPositive4(Double4 x) noexcept {
+FACEMAP_ALWAYS_INLINE Double4 expNonPositive4(Double4 x) noexcept {
     constexpr double kLog2e = 1.4426950408889634074;
     constexpr double kLn2Hi = 0x1.62e42fee00000p-1;  // trailing zeros: n * kLn2Hi is exact
     constexpr double kLn2Lo = 0x1.a39ef35793c76p-33;
@@ -66,6 +71,20 @@ inline Double4 expNonPositive4(Double4 x) noexcept {
     std::memcpy(&scale, &scaleBits, sizeof scale);
     const Double4 result = p * scale;
     return underflow ? broadcast4(0.0) : result;
+}
+
+// |x| by clearing the sign bit.
+FACEMAP_ALWAYS_INLINE Double4 absolute4(Double4 x) noexcept {
+    UInt4 bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    bits &= 0x7fffffffffffffffULL;
+    Double4 out;
+    std::memcpy(&out, &bits, sizeof out);
+    return out;
+}
+
+FACEMAP_ALWAYS_INLINE double horizontalSum(Double4 v) noexcept {
+    return (v[0] + v[1]) + (v[2] + v[3]);
 }
 
 inline double expNonPositive(double x) noexcept {

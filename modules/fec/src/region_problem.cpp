@@ -18,7 +18,6 @@ namespace detail {
 struct DirectionBuffers {
     std::vector<double> weighted;        // (Sa + Sb) x 17 row-major: the v_i of both faces
     std::vector<double> clusterColumns;  // 17 x padded S of the clustered face
-    std::vector<double> potential;       // padded
     std::vector<int> centres;            // rows of the clustered face
     std::vector<double> centreValues;    // C x 17
     std::vector<double> distance;        // (Sa + Sb) x C
@@ -29,12 +28,20 @@ struct DirectionBuffers {
     std::vector<double> massDirectionA;  // sum of the direction block, per expression
     std::vector<double> massTotalA;      // sum of every entry
     std::vector<double> massDirectionB;
-    std::vector<double> pointColumns;  // EPTS: A column then M column, padded
-    std::vector<double> added;         // A_added per row
+    std::vector<double> columnMassA;  // Ea x 11: the sum of each WDYN column
+    std::vector<double> columnMassB;  // Eb x 11
+    std::vector<unsigned> maskA;      // non-zero WDYN columns, per expression
+    std::vector<unsigned> maskB;
+    std::vector<double> massByColumnB;  // 11 x padded Eb: columnMassB transposed
+    std::vector<double> bound;          // lower bounds of the rows of one EPTS
+    std::vector<double> pointColumns;   // EPTS: A column then M column, padded
+    std::vector<double> added;          // A_added per row
     std::vector<unsigned char> passed;
-    std::vector<double> pointPotential;
     std::vector<int> pointCentres;
-    std::vector<int> cluster;  // dynamic cluster of each EPTS row
+    std::vector<int> rows;      // EPTS rows computed at once
+    std::vector<int> deferred;  // EPTS rows that surely fail, computed only if needed
+    std::vector<int> cluster;   // dynamic cluster of each EPTS row
+    ClusterScratch clusterScratch;
 };
 
 struct WorkspaceBuffers {
@@ -301,10 +308,6 @@ void scalarGeometry(Geometry& g, int dims, double radius, double squash) {
     g.view.exactCount = exact ? dims : 0;
 }
 
-inline double horizontalSum(Double4 v) {
-    return (v[0] + v[1]) + (v[2] + v[3]);
-}
-
 // Lexicographic (first, second, index) comparison: is row p before row q?
 inline bool before(double p1, double p2, int p, double q1, double q2, int q) {
     if (p1 != q1) {
@@ -325,8 +328,9 @@ struct DirectionContext {
 
 }  // namespace
 
+// W rows have `stride` >= C entries; the padding is set to 0.
 void computeStaticWeights(const double* weighted, int Sa, int Sb, int dims, const double* centres,
-                          int C, double* distance, double* weightsA, double* weightsB) {
+                          int C, int stride, double* distance, double* weightsA, double* weightsB) {
     const int rows = Sa + Sb;
     // Distances of every row of both faces to every centre; min/max per centre over all
     // rows, so a face far from a centre does not get a full-weight vertex for it.
@@ -362,21 +366,29 @@ void computeStaticWeights(const double* weighted, int Sa, int Sb, int dims, cons
                 l = t2 * t2;
             }
             if (i < Sa) {
-                weightsA[static_cast<std::ptrdiff_t>(i) * C + c] = l;
+                weightsA[static_cast<std::ptrdiff_t>(i) * stride + c] = l;
                 sumA += l;
             } else {
-                weightsB[static_cast<std::ptrdiff_t>(i - Sa) * C + c] = l;
+                weightsB[static_cast<std::ptrdiff_t>(i - Sa) * stride + c] = l;
                 sumB += l;
             }
         }
         // Column-normalise within each face; a column that sums to 0 becomes uniform.
         for (int i = 0; i < Sa; ++i) {
-            double& x = weightsA[static_cast<std::ptrdiff_t>(i) * C + c];
+            double& x = weightsA[static_cast<std::ptrdiff_t>(i) * stride + c];
             x = sumA > 0.0 ? x / sumA : 1.0 / Sa;
         }
         for (int i = 0; i < Sb; ++i) {
-            double& x = weightsB[static_cast<std::ptrdiff_t>(i) * C + c];
+            double& x = weightsB[static_cast<std::ptrdiff_t>(i) * stride + c];
             x = sumB > 0.0 ? x / sumB : 1.0 / Sb;
+        }
+    }
+    for (int c = C; c < stride; ++c) {
+        for (int i = 0; i < Sa; ++i) {
+            weightsA[static_cast<std::ptrdiff_t>(i) * stride + c] = 0.0;
+        }
+        for (int i = 0; i < Sb; ++i) {
+            weightsB[static_cast<std::ptrdiff_t>(i) * stride + c] = 0.0;
         }
     }
 }
@@ -420,12 +432,11 @@ int staticAnalysis(const DirectionContext& ctx, DirectionBuffers& buf,
     Geometry geometry;
     scalarGeometry(geometry, kMembershipFunctions, ctx.parameters.staticRadius,
                    ctx.data.options.clustering.squash);
-    sizeTo(buf.potential, static_cast<std::size_t>(stride));
     if (buf.centres.capacity() < static_cast<std::size_t>(n)) {
         buf.centres.reserve(static_cast<std::size_t>(n));
     }
     clusterColumns(buf.clusterColumns.data(), n, stride, geometry.view, ctx.data.options.clustering,
-                   buf.potential.data(), nullptr, buf.centres);
+                   buf.clusterScratch, buf.centres);
     const int C = static_cast<int>(buf.centres.size());
 
     sizeTo(buf.centreValues, static_cast<std::size_t>(C) * kMembershipFunctions);
@@ -438,10 +449,11 @@ int staticAnalysis(const DirectionContext& ctx, DirectionBuffers& buf,
             buf.centreValues.data() + static_cast<std::ptrdiff_t>(c) * kMembershipFunctions);
     }
     sizeTo(buf.distance, static_cast<std::size_t>(rows) * C);
-    sizeTo(buf.weightsA, static_cast<std::size_t>(Sa) * C);
-    sizeTo(buf.weightsB, static_cast<std::size_t>(Sb) * C);
+    const int Cp = padded(C);
+    sizeTo(buf.weightsA, static_cast<std::size_t>(Sa) * Cp);
+    sizeTo(buf.weightsB, static_cast<std::size_t>(Sb) * Cp);
     computeStaticWeights(buf.weighted.data(), Sa, Sb, kMembershipFunctions, buf.centreValues.data(),
-                         C, buf.distance.data(), buf.weightsA.data(), buf.weightsB.data());
+                         C, Cp, buf.distance.data(), buf.weightsA.data(), buf.weightsB.data());
     if (explain != nullptr) {
         explain->sourceDescriptors =
             Eigen::Map<const RowMatrix>(ctx.a.descriptors.data(), Sa, kMembershipFunctions);
@@ -459,67 +471,166 @@ int staticAnalysis(const DirectionContext& ctx, DirectionBuffers& buf,
                                  static_cast<std::size_t>(k)];
             }
         }
-        explain->sourceWeights = Eigen::Map<const RowMatrix>(buf.weightsA.data(), Sa, C);
-        explain->targetWeights = Eigen::Map<const RowMatrix>(buf.weightsB.data(), Sb, C);
+        using Strided = Eigen::Map<const RowMatrix, 0, Eigen::OuterStride<>>;
+        explain->sourceWeights = Strided(buf.weightsA.data(), Sa, C, Eigen::OuterStride<>(Cp));
+        explain->targetWeights = Strided(buf.weightsB.data(), Sb, C, Eigen::OuterStride<>(Cp));
     }
     return C;
 }
 
-// Layout of one WDYN row: the 8 direction columns (k-major: entry k * C + c), padded to whole
-// lanes, then the 3 distance columns, padded. Padding stays 0.
+// Layout of WDYN_e: 11 columns (8 directions, 3 distances) of C entries each, every column
+// padded with zeros to whole lanes: entry (k, c) at k * Cp + c.
 struct DynamicLayout {
     int C = 0;
-    int directionLength = 0;  // padded 8C
-    int distanceLength = 0;   // padded 3C
-    int stride = 0;
+    int Cp = 0;
+    int stride = 0;  // 11 * Cp
 };
 
 DynamicLayout dynamicLayout(int C) {
     DynamicLayout layout;
     layout.C = C;
-    layout.directionLength = padded(kDirectionFunctions * C);
-    layout.distanceLength = padded(kDistanceFunctions * C);
-    layout.stride = layout.directionLength + layout.distanceLength;
+    layout.Cp = padded(C);
+    layout.stride = kMovementFunctions * layout.Cp;
     return layout;
 }
 
-// WDYN_e = W^T DYN_e (§4 steps 1-2), from the sparse memberships.
-void weightedDynamics(const FaceData& face, const double* weights, const DynamicLayout& layout,
-                      int expression, double* out) {
-    const int C = layout.C;
+constexpr unsigned kDirectionMask = (1u << kDirectionFunctions) - 1u;
+constexpr unsigned kDistanceMask = ((1u << kMovementFunctions) - 1u) & ~kDirectionMask;
+
+// WDYN_e = W^T DYN_e (§4 steps 1-2) from the sparse memberships, with the sum of each column
+// (`columnMass`, 11) and the set of non-zero columns (returned). Every entry is >= 0, so a
+// column is non-zero exactly when its sum is.
+FACEMAP_HOT unsigned weightedDynamics(const FaceData& face, const double* weights,
+                                      const DynamicLayout& layout, int expression, double* out,
+                                      double* columnMass) {
+    const int Cp = layout.Cp;
     std::fill(out, out + layout.stride, 0.0);
     const int begin = face.nonZeroStart[static_cast<std::size_t>(expression)];
     const int end = face.nonZeroStart[static_cast<std::size_t>(expression) + 1];
     for (int z = begin; z < end; ++z) {
-        const int k = face.nonZeroColumn[static_cast<std::size_t>(z)];
         const double value = face.nonZeroValue[static_cast<std::size_t>(z)];
         const double* w =
             weights +
-            static_cast<std::ptrdiff_t>(face.nonZeroVertex[static_cast<std::size_t>(z)]) * C;
-        double* row = out + (k < kDirectionFunctions
-                                 ? k * C
-                                 : layout.directionLength + (k - kDirectionFunctions) * C);
-        for (int c = 0; c < C; ++c) {
-            row[c] += w[c] * value;
+            static_cast<std::ptrdiff_t>(face.nonZeroVertex[static_cast<std::size_t>(z)]) * Cp;
+        double* column = out + face.nonZeroColumn[static_cast<std::size_t>(z)] * Cp;
+        for (int c = 0; c < Cp; c += 4) {
+            store4(column + c, load4(column + c) + load4(w + c) * value);
         }
+    }
+    unsigned mask = 0;
+    for (int k = 0; k < kMovementFunctions; ++k) {
+        Double4 sum = broadcast4(0.0);
+        for (int c = 0; c < Cp; c += 4) {
+            sum += load4(out + k * Cp + c);
+        }
+        columnMass[k] = horizontalSum(sum);
+        if (columnMass[k] > 0.0) {
+            mask |= 1u << k;
+        }
+    }
+    return mask;
+}
+
+// Sum of the given columns' masses, in column order.
+double massOf(const double* columnMass, unsigned columns) {
+    double sum = 0.0;
+    for (unsigned bits = columns; bits != 0; bits &= bits - 1) {
+        sum += columnMass[__builtin_ctz(bits)];
+    }
+    return sum;
+}
+
+// ERR = WDYNb - WDYNa for one source expression against the listed target expressions: the
+// sum of |ERR| over the direction columns (`direction`) and over the distance columns
+// (`distance`), and the sum of max(0, ERR) over the direction columns (`added`), none divided
+// by C. Entries of the columns both sides move accumulate lane by lane (entry (k, c) in lane
+// c mod 4), in column order; a column only one side moves contributes that side's mass
+// (|x - 0| = x), added after the lanes. Runs of consecutive shared columns are one loop.
+FACEMAP_HOT void errorRows(const double* a, const double* massA, unsigned maskA,
+                           const double* dynamicB, const double* massesB, const unsigned* masksB,
+                           const int* rows, int count, int stride, int Cp, double* direction,
+                           double* distance, double* added) {
+    const Double4 half = broadcast4(0.5);
+    for (int r = 0; r < count; ++r) {
+        const int eb = rows[r];
+        const double* b = dynamicB + static_cast<std::ptrdiff_t>(eb) * stride;
+        const double* massB = massesB + static_cast<std::ptrdiff_t>(eb) * kMovementFunctions;
+        const unsigned maskB = masksB[eb];
+        const unsigned shared = maskA & maskB;
+        Double4 absoluteDirection = broadcast4(0.0);
+        Double4 positive = broadcast4(0.0);
+        Double4 absoluteDistance = broadcast4(0.0);
+        // Direction columns 0..7.
+        for (unsigned bits = shared & kDirectionMask; bits != 0;) {
+            const int first = __builtin_ctz(bits);
+            const int last = first + __builtin_ctz(~(bits >> first));  // one past the run
+            for (int j = first * Cp; j < last * Cp; j += 4) {
+                const Double4 d = load4(b + j) - load4(a + j);
+                const Double4 m = absolute4(d);
+                absoluteDirection += m;
+                positive += (m + d) * half;  // max(0, d), exactly
+            }
+            bits &= ~((1u << last) - 1u);
+        }
+        for (unsigned bits = shared & kDistanceMask; bits != 0;) {
+            const int first = __builtin_ctz(bits);
+            const int last = first + __builtin_ctz(~(bits >> first));
+            for (int j = first * Cp; j < last * Cp; j += 4) {
+                absoluteDistance += absolute4(load4(b + j) - load4(a + j));
+            }
+            bits &= ~((1u << last) - 1u);
+        }
+        double sumDirection = horizontalSum(absoluteDirection);
+        double sumAdded = horizontalSum(positive);
+        double sumDistance = horizontalSum(absoluteDistance);
+        for (unsigned bits = (maskA ^ maskB); bits != 0; bits &= bits - 1) {
+            const int k = __builtin_ctz(bits);
+            const bool isDirection = ((1u << k) & kDirectionMask) != 0;
+            const bool fromA = (maskA & (1u << k)) != 0;
+            const double mass = fromA ? massA[k] : massB[k];
+            (isDirection ? sumDirection : sumDistance) += mass;
+            if (isDirection && !fromA) {
+                sumAdded += mass;
+            }
+        }
+        direction[eb] = sumDirection;
+        distance[eb] = sumDistance;
+        added[eb] = sumAdded;
     }
 }
 
-double sumOf(const double* values, int length) {
-    Double4 sum = broadcast4(0.0);
-    for (int j = 0; j < length; j += 4) {
-        sum += load4(values + j);
+// A lower bound of every row's sums from the column masses alone (the triangle inequality
+// per column: sum_c |b - a| >= |sum_c b - sum_c a|, and the same for the positive part): for
+// the angle criterion of A_added, for the neutral one of A + M (both not divided by C).
+// `massesB` holds column k of every target expression at k * stride.
+FACEMAP_HOT void lowerBounds(const double* massA, const double* massesB, int Nb, int stride,
+                             bool angle, double* bound) {
+    const Double4 half = broadcast4(0.5);
+    for (int eb = 0; eb < Nb; eb += 4) {
+        Double4 sum = broadcast4(0.0);
+        Double4 added = broadcast4(0.0);
+        for (int k = 0; k < kDirectionFunctions; ++k) {
+            const Double4 d = load4(massesB + k * stride + eb) - massA[k];
+            const Double4 m = absolute4(d);
+            sum += m;
+            added += (m + d) * half;
+        }
+        for (int k = kDirectionFunctions; k < kMovementFunctions; ++k) {
+            sum += absolute4(load4(massesB + k * stride + eb) - massA[k]);
+        }
+        store4(bound + eb, angle ? added : sum);
     }
-    return horizontalSum(sum);
 }
 
 // §4 steps 3-7 for one source expression: returns the chosen target row or -1.
 int selectTarget(const DirectionContext& ctx, const DynamicLayout& layout, DirectionBuffers& buf,
                  int ea, DirectionExplanation::Selection* explain) {
     const int Nb = ctx.b.expressionCount;
-    const int C = layout.C;
-    const double Cd = static_cast<double>(C);
+    const double Cd = static_cast<double>(layout.C);
     const double* rowA = buf.dynamicA.data() + static_cast<std::ptrdiff_t>(ea) * layout.stride;
+    const double* columnMassA =
+        buf.columnMassA.data() + static_cast<std::ptrdiff_t>(ea) * kMovementFunctions;
+    const unsigned maskA = buf.maskA[static_cast<std::size_t>(ea)];
     const double massA = buf.massDirectionA[static_cast<std::size_t>(ea)];
     const double neutralBound = buf.massTotalA[static_cast<std::size_t>(ea)] / Cd;
     const bool angle = ctx.data.criterion == RejectionCriterion::Angle;
@@ -530,34 +641,49 @@ int selectTarget(const DirectionContext& ctx, const DynamicLayout& layout, Direc
     sizeTo(buf.passed, static_cast<std::size_t>(Nb));
     double* columnA = buf.pointColumns.data();
     double* columnM = columnA + stride;
-    const Double4 zero = broadcast4(0.0);
     int passing = 0;
     int bestA = -1;  // lowest (A, M, row) among passing rows
     int bestM = -1;  // lowest (M, A, row) among passing rows
+    // Rows that surely fail are computed only if the clustering turns out to need them.
+    sizeTo(buf.rows, static_cast<std::size_t>(Nb));
+    sizeTo(buf.deferred, static_cast<std::size_t>(Nb));
+    int computed = 0;
+    int deferred = 0;
+    const double* massesB = buf.columnMassB.data();
+    sizeTo(buf.bound, static_cast<std::size_t>(stride));
+    if (explain == nullptr) {
+        lowerBounds(columnMassA, buf.massByColumnB.data(), Nb, stride, angle, buf.bound.data());
+    }
+    // A margin keeps rows whose exact sums could round to the other side of the threshold
+    // for the exact computation, so deferring never changes a decision.
+    constexpr double kMargin = 1e-9;
     for (int eb = 0; eb < Nb; ++eb) {
-        const double* rowB = buf.dynamicB.data() + static_cast<std::ptrdiff_t>(eb) * layout.stride;
-        Double4 sumDirection = zero;
-        Double4 sumAdded = zero;
-        for (int j = 0; j < layout.directionLength; j += 4) {
-            const Double4 difference = load4(rowB + j) - load4(rowA + j);  // ERR = b - a
-            sumDirection += difference < zero ? -difference : difference;
-            sumAdded += difference > zero ? difference : zero;
+        // angle fails when A_added > threshold; neutral when A + M >= threshold.
+        const double threshold =
+            angle ? theta * std::max(massA, buf.massDirectionB[static_cast<std::size_t>(eb)])
+                  : buf.massTotalA[static_cast<std::size_t>(ea)];
+        if (explain == nullptr && buf.bound[static_cast<std::size_t>(eb)] * (1.0 - kMargin) >
+                                      threshold * (1.0 + kMargin)) {
+            buf.deferred[static_cast<std::size_t>(deferred++)] = eb;
+            buf.passed[static_cast<std::size_t>(eb)] = 0;
+        } else {
+            buf.rows[static_cast<std::size_t>(computed++)] = eb;
         }
-        Double4 sumDistance = zero;
-        for (int j = layout.directionLength; j < layout.stride; j += 4) {
-            const Double4 difference = load4(rowB + j) - load4(rowA + j);
-            sumDistance += difference < zero ? -difference : difference;
-        }
-        const double A = horizontalSum(sumDirection) / Cd;
-        const double M = horizontalSum(sumDistance) / Cd;
-        const double added = horizontalSum(sumAdded);
+    }
+    errorRows(rowA, columnMassA, maskA, buf.dynamicB.data(), massesB, buf.maskB.data(),
+              buf.rows.data(), computed, layout.stride, layout.Cp, columnA, columnM,
+              buf.added.data());
+    for (int r = 0; r < computed; ++r) {
+        const int eb = buf.rows[static_cast<std::size_t>(r)];
+        const double A = columnA[eb] / Cd;
+        const double M = columnM[eb] / Cd;
         columnA[eb] = A;
         columnM[eb] = M;
-        buf.added[static_cast<std::size_t>(eb)] = added;
+        const double addedMovement = buf.added[static_cast<std::size_t>(eb)];
         bool pass = false;
         if (angle) {
             const double massB = buf.massDirectionB[static_cast<std::size_t>(eb)];
-            pass = !(added > theta * std::max(massA, massB));
+            pass = !(addedMovement > theta * std::max(massA, massB));
         } else {
             pass = A + M < neutralBound;
         }
@@ -617,15 +743,23 @@ int selectTarget(const DirectionContext& ctx, const DynamicLayout& layout, Direc
         }
     }
 
+    // The clustering sees every row: compute the deferred ones now.
+    errorRows(rowA, columnMassA, maskA, buf.dynamicB.data(), massesB, buf.maskB.data(),
+              buf.deferred.data(), deferred, layout.stride, layout.Cp, columnA, columnM,
+              buf.added.data());
+    for (int r = 0; r < deferred; ++r) {
+        const int eb = buf.deferred[static_cast<std::size_t>(r)];
+        columnA[eb] /= Cd;
+        columnM[eb] /= Cd;
+    }
     // Subtractive clustering of the rows of EPTS (bounds none, radius r_d).
     Geometry geometry;
     scalarGeometry(geometry, 2, ctx.parameters.dynamicRadius, ctx.data.options.clustering.squash);
-    sizeTo(buf.pointPotential, static_cast<std::size_t>(stride));
     if (buf.pointCentres.capacity() < static_cast<std::size_t>(Nb)) {
         buf.pointCentres.reserve(static_cast<std::size_t>(Nb));
     }
     clusterColumns(buf.pointColumns.data(), Nb, stride, geometry.view, ctx.data.options.clustering,
-                   buf.pointPotential.data(), nullptr, buf.pointCentres);
+                   buf.clusterScratch, buf.pointCentres);
     const int centres = static_cast<int>(buf.pointCentres.size());
     auto nearest = [&](int row) {
         int best = 0;
@@ -704,10 +838,29 @@ int runDirection(const DirectionContext& ctx, DirectionBuffers& buf, const unsig
     sizeTo(buf.massDirectionA, static_cast<std::size_t>(Ea));
     sizeTo(buf.massTotalA, static_cast<std::size_t>(Ea));
     sizeTo(buf.massDirectionB, static_cast<std::size_t>(Eb));
+    sizeTo(buf.columnMassA, static_cast<std::size_t>(Ea) * kMovementFunctions);
+    sizeTo(buf.columnMassB, static_cast<std::size_t>(Eb) * kMovementFunctions);
+    sizeTo(buf.maskA, static_cast<std::size_t>(Ea));
+    sizeTo(buf.maskB, static_cast<std::size_t>(Eb));
     for (int eb = 0; eb < Eb; ++eb) {
-        double* row = buf.dynamicB.data() + static_cast<std::ptrdiff_t>(eb) * layout.stride;
-        weightedDynamics(ctx.b, buf.weightsB.data(), layout, eb, row);
-        buf.massDirectionB[static_cast<std::size_t>(eb)] = sumOf(row, layout.directionLength);
+        double* mass =
+            buf.columnMassB.data() + static_cast<std::ptrdiff_t>(eb) * kMovementFunctions;
+        buf.maskB[static_cast<std::size_t>(eb)] = weightedDynamics(
+            ctx.b, buf.weightsB.data(), layout, eb,
+            buf.dynamicB.data() + static_cast<std::ptrdiff_t>(eb) * layout.stride, mass);
+        buf.massDirectionB[static_cast<std::size_t>(eb)] = massOf(mass, kDirectionMask);
+    }
+    // The column masses of the targets once more, column-major, for lowerBounds.
+    const int EbPadded = padded(Eb);
+    sizeTo(buf.massByColumnB, static_cast<std::size_t>(EbPadded) * kMovementFunctions);
+    for (int k = 0; k < kMovementFunctions; ++k) {
+        double* column = buf.massByColumnB.data() + static_cast<std::ptrdiff_t>(k) * EbPadded;
+        for (int eb = 0; eb < EbPadded; ++eb) {
+            column[eb] = eb < Eb
+                             ? buf.columnMassB[static_cast<std::size_t>(eb) * kMovementFunctions +
+                                               static_cast<std::size_t>(k)]
+                             : 0.0;
+        }
     }
     if (explain != nullptr) {
         explain->selections.assign(static_cast<std::size_t>(Ea), {});
@@ -718,10 +871,13 @@ int runDirection(const DirectionContext& ctx, DirectionBuffers& buf, const unsig
             table[ea] = -1;
             continue;
         }
-        double* row = buf.dynamicA.data() + static_cast<std::ptrdiff_t>(ea) * layout.stride;
-        weightedDynamics(ctx.a, buf.weightsA.data(), layout, ea, row);
-        buf.massDirectionA[static_cast<std::size_t>(ea)] = sumOf(row, layout.directionLength);
-        buf.massTotalA[static_cast<std::size_t>(ea)] = sumOf(row, layout.stride);
+        double* mass =
+            buf.columnMassA.data() + static_cast<std::ptrdiff_t>(ea) * kMovementFunctions;
+        buf.maskA[static_cast<std::size_t>(ea)] = weightedDynamics(
+            ctx.a, buf.weightsA.data(), layout, ea,
+            buf.dynamicA.data() + static_cast<std::ptrdiff_t>(ea) * layout.stride, mass);
+        buf.massDirectionA[static_cast<std::size_t>(ea)] = massOf(mass, kDirectionMask);
+        buf.massTotalA[static_cast<std::size_t>(ea)] = massOf(mass, kDirectionMask | kDistanceMask);
         table[ea] = selectTarget(
             ctx, layout, buf, ea,
             explain != nullptr ? &explain->selections[static_cast<std::size_t>(ea)] : nullptr);
@@ -1071,7 +1227,7 @@ StaticWeights staticWeights(const RowMatrix& weightedSource, const RowMatrix& we
     StaticWeights result;
     result.source.resize(Sa, C);
     result.target.resize(Sb, C);
-    detail::computeStaticWeights(both.data(), Sa, Sb, static_cast<int>(dims), centres.data(), C,
+    detail::computeStaticWeights(both.data(), Sa, Sb, static_cast<int>(dims), centres.data(), C, C,
                                  distance.data(), result.source.data(), result.target.data());
     return result;
 }

@@ -1,0 +1,10 @@
+# Google Benchmark programs (run them from the build folder; see README "Performance").
+add_executable(bench_fec bench_fec.cpp)
+target_link_libraries(bench_fec PRIVATE FaceMap::fec FaceMap::plugin benchmark::benchmark
+                      facemap_warnings)
+set_target_properties(bench_fec PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+foreach(plugin candide3 waters)
+  if(TARGET ${plugin})
+    add_dependencies(bench_fec ${plugin})
+  endif()
+endforeach()

@@ -15,3 +15,6 @@ if(TARGET FaceMap::render)
   target_compile_definitions(facemap PRIVATE FACEMAP_HAVE_RENDER)
 endif()
 install(TARGETS facemap RUNTIME DESTINATION bin)
+# facemap run: the studio's pipeline files, headless.
+target_sources(facemap PRIVATE cmd_run.cpp)
+target_link_libraries(facemap PRIVATE FaceMap::pipeline)

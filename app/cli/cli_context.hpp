@@ -31,6 +31,7 @@ private:
 void addInfoCommand(CLI::App& app, CliContext& context);
 void addExtractCommand(CLI::App& app, CliContext& context);
 void addPluginsCommand(CLI::App& app, CliContext& context);
+void addRunCommand(CLI::App& app, CliContext& context);
 void addClusterCommand(CLI::App& app, CliContext& context);
 void addMapCommand(CLI::App& app, CliContext& context);
 void addTrainCommand(CLI::App& app, CliContext& context);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     fm::cli::addInfoCommand(app, context);
     fm::cli::addExtractCommand(app, context);
     fm::cli::addPluginsCommand(app, context);
+    fm::cli::addRunCommand(app, context);
     fm::cli::addClusterCommand(app, context);
     fm::cli::addMapCommand(app, context);
     fm::cli::addTrainCommand(app, context);

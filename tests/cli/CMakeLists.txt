@@ -21,3 +21,14 @@ facemap_cli_test(candide3_malformed_wfm EXIT 1 OUTPUT "bad-number.wfm:6: 'one' i
 facemap_cli_test(candide3_unknown_face EXIT 1 OUTPUT "candide3" ARGS info no-such-face)
 facemap_cli_test(info_without_face EXIT 2 ARGS info)
 facemap_cli_test(info_unknown_option EXIT 2 ARGS info candide3 --no-such-option)
+
+# facemap run: the shipped example pipeline end to end (load, label, extract, static analysis,
+# PSO, dynamic analysis, review, export), and a broken project file.
+facemap_cli_test(run_example_candide3_to_waters EXIT 0 OUTPUT "pipeline finished: 11 nodes, 0 failed"
+  ARGS run ${FACEMAP_RESOURCES}/pipelines/candide3-to-waters.fmproj -q
+       -o ${CMAKE_CURRENT_BINARY_DIR}/run-example)
+facemap_cli_test(run_example_candide3_to_arkit52 EXIT 0 OUTPUT "pipeline finished: 11 nodes, 0 failed"
+  ARGS run ${FACEMAP_RESOURCES}/pipelines/candide3-to-arkit52.fmproj -q
+       -o ${CMAKE_CURRENT_BINARY_DIR}/run-example-arkit)
+facemap_cli_test(run_unknown_node_kind EXIT 1 OUTPUT "unknown-kind.fmproj (field /nodes/0/kind)"
+  ARGS run ${FACEMAP_TEST_DATA}/pipelines/unknown-kind.fmproj)

@@ -181,8 +181,14 @@ bool Evaluator::execute(const std::vector<Step>& steps, const RunOptions& option
             setStatus(id, NodeStatus{NodeState::Running, fraction, std::string(message)});
             return !cancel_.load();
         };
+        const auto publish = [&options, id = step.id](const std::string& topic,
+                                                      const nlohmann::json& data) {
+            if (options.onEvent) {
+                options.onEvent(id, topic, data);
+            }
+        };
         NodeContext context{step.settings, inputs, progress, options.outputDirectory,
-                            options.log ? options.log : [](const std::string&) {}};
+                            options.log ? options.log : [](const std::string&) {}, publish};
         try {
             std::vector<PortValue> outputs = step.kind->compute(context);
             if (outputs.size() != step.kind->outputs.size()) {

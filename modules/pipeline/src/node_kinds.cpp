@@ -22,7 +22,7 @@ std::shared_ptr<const PluginManager> defaultPlugins() {
 
 NodeKind loadFaceKind(std::shared_ptr<const PluginManager> plugins) {
     NodeKind kind;
-    kind.id = "load-face";
+    kind.id = loadFaceKindId;
     kind.title = "Load face";
     kind.category = "Faces";
     kind.description =
@@ -105,6 +105,7 @@ NodeRegistry standardNodeRegistry(std::shared_ptr<const PluginManager> plugins) 
     NodeRegistry registry;
     registry.add(loadFaceKind(plugins));
     registry.add(extractKind());
+    addMappingNodeKinds(registry);
     return registry;
 }
 

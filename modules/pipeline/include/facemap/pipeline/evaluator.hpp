@@ -25,6 +25,8 @@ struct NodeStatus {
 struct RunOptions {
     std::string outputDirectory;
     std::function<void(const std::string&)> log;
+    // Receives what nodes publish (called from the worker thread while running).
+    std::function<void(NodeId, const std::string& topic, const nlohmann::json& data)> onEvent;
 };
 
 class Evaluator {

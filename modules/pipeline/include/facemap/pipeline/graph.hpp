@@ -65,6 +65,8 @@ struct NodeContext {
     ProgressCallback progress;      // returns false when cancelled
     std::string outputDirectory;    // where export-type nodes write, may be empty
     std::function<void(const std::string&)> log;
+    // Live data for views, e.g. topic "training" with each swarm's best per iteration.
+    std::function<void(const std::string& topic, const nlohmann::json& data)> publish;
 };
 
 struct NodeKind {

@@ -18,7 +18,15 @@ namespace fm::pipeline {
 // manager with the default plugin folders is loaded on first use.
 [[nodiscard]] NodeRegistry standardNodeRegistry(std::shared_ptr<const PluginManager> plugins = {});
 
-// What a Face port carries, for viewers that show it. Throws fm::Error for another type.
+// The mapping stages (label regions ... export); part of standardNodeRegistry().
+void addMappingNodeKinds(NodeRegistry& registry);
+
+// The kind that reads a face; its output is what faceModelOf() reads. Port values carry no
+// C++ type, so viewers ask for faces only from kinds known to make them.
+inline constexpr const char* loadFaceKindId = "load-face";
+
+// What a load-face output carries, for viewers that show it. Throws fm::Error for a value
+// of another port type.
 [[nodiscard]] const FaceModel& faceModelOf(const PortValue& face);
 // Its region labels, null when the face came without any.
 [[nodiscard]] const RegionSet* faceRegionsOf(const PortValue& face);

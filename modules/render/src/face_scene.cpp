@@ -278,7 +278,7 @@ void FaceScene::setMesh(const Positions& positions, const std::vector<Triangle>&
     check.validate("mesh shown in a face scene");
     Impl& d = *impl_;
     d.positions = positions;
-    d.orientation = orientTriangles(triangles, d.count());
+    d.orientation = orientTriangles(positions, triangles);
     d.colours.assign(static_cast<std::size_t>(d.count()), kSkinColour);
     d.displacements.resize(0, 3);
     d.highlighted.clear();

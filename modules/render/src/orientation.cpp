@@ -25,10 +25,56 @@ bool degenerate(const Triangle& t) {
     return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
 }
 
+// Twice the area times the unit normal of triangle t as wound after `flipped`.
+Eigen::Vector3d areaNormal(const Positions& positions, const Triangle& t, bool flipped) {
+    const Eigen::Vector3d a = positions.row(t[0]).transpose();
+    const Eigen::Vector3d b = positions.row(t[1]).transpose();
+    const Eigen::Vector3d c = positions.row(t[2]).transpose();
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    return flipped ? Eigen::Vector3d(-n) : n;
+}
+
+// Positive when the patch's normals point away from its centroid; for a patch too flat for
+// that to mean anything, the sign of its normals' z.
+double outwardScore(const Positions& positions, const std::vector<Triangle>& triangles,
+                    const std::vector<int>& patch, const std::vector<int>& flip) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    double area = 0.0;
+    Eigen::AlignedBox3d box;
+    for (int t : patch) {
+        const Triangle& tri = triangles[static_cast<std::size_t>(t)];
+        const double weight = areaNormal(positions, tri, false).norm();
+        for (int corner : tri) {
+            centroid += weight / 3.0 * positions.row(corner).transpose();
+            box.extend(positions.row(corner).transpose());
+        }
+        area += weight;
+    }
+    if (!(area > 0.0)) {
+        return 0.0;
+    }
+    centroid /= area;
+    double away = 0.0;
+    double towardsViewer = 0.0;
+    for (int t : patch) {
+        const Triangle& tri = triangles[static_cast<std::size_t>(t)];
+        const Eigen::Vector3d n =
+            areaNormal(positions, tri, flip[static_cast<std::size_t>(t)] == 1);
+        const Eigen::Vector3d middle =
+            (positions.row(tri[0]) + positions.row(tri[1]) + positions.row(tri[2])).transpose() /
+            3.0;
+        away += n.dot(middle - centroid);
+        towardsViewer += n.z();
+    }
+    // `away` scales with area times size; below this the patch is flat for our purposes.
+    const double flat = 1e-6 * area * box.diagonal().norm();
+    return std::abs(away) > flat ? away : towardsViewer;
+}
+
 }  // namespace
 
-OrientedTriangles orientTriangles(const std::vector<Triangle>& triangles, int vertexCount) {
-    (void)vertexCount;  // ids are hashed, so the count is only a sanity bound for callers
+OrientedTriangles orientTriangles(const Positions& positions,
+                                  const std::vector<Triangle>& triangles) {
     OrientedTriangles result;
     result.triangles = triangles;
     const int count = static_cast<int>(triangles.size());
@@ -95,11 +141,7 @@ OrientedTriangles orientTriangles(const std::vector<Triangle>& triangles, int ve
                 }
             }
         }
-        // Keep the majority orientation of the file for this patch.
-        const auto swapped = std::count_if(patch.begin(), patch.end(), [&](int t) {
-            return flip[static_cast<std::size_t>(t)] == 1;
-        });
-        if (2 * swapped > static_cast<std::ptrdiff_t>(patch.size())) {
+        if (outwardScore(positions, triangles, patch, flip) < 0.0) {
             for (int t : patch) {
                 flip[static_cast<std::size_t>(t)] ^= 1;
             }

@@ -82,7 +82,7 @@ constexpr Colour kBackground{10, 20, 30};
 TEST(Orientation, LeavesAConsistentMeshAlone) {
     const fm::Mesh grid = makeGrid(4);
     const fm::render::OrientedTriangles oriented =
-        fm::render::orientTriangles(grid.triangles, grid.vertexCount());
+        fm::render::orientTriangles(grid.vertices, grid.triangles);
     EXPECT_EQ(oriented.flipped, 0);
     EXPECT_EQ(oriented.components, 1);
     EXPECT_EQ(oriented.conflicts, 0);
@@ -92,7 +92,7 @@ TEST(Orientation, LeavesAConsistentMeshAlone) {
 TEST(Orientation, FlipsTheMinorityOfMixedWindings) {
     const fm::Mesh grid = makeGrid(4, true);  // 8 of 32 triangles wound the other way
     const fm::render::OrientedTriangles oriented =
-        fm::render::orientTriangles(grid.triangles, grid.vertexCount());
+        fm::render::orientTriangles(grid.vertices, grid.triangles);
     EXPECT_EQ(oriented.flipped, 8);
     EXPECT_EQ(oriented.conflicts, 0);
     const fm::Positions normals = fm::render::vertexNormals(grid.vertices, oriented.triangles);
@@ -106,10 +106,45 @@ TEST(Orientation, FlipsTheMinorityOfMixedWindings) {
 TEST(Orientation, OrientsSeparatePatchesIndependentlyAndCountsNonManifoldEdges) {
     // Two disjoint triangles, and a fan of three triangles on one edge (0-1).
     const std::vector<fm::Triangle> triangles{{0, 1, 2}, {0, 1, 3}, {1, 0, 4}, {5, 6, 7}};
-    const fm::render::OrientedTriangles oriented = fm::render::orientTriangles(triangles, 8);
+    fm::Positions positions(8, 3);
+    positions << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0;
+    const fm::render::OrientedTriangles oriented =
+        fm::render::orientTriangles(positions, triangles);
     EXPECT_EQ(oriented.nonManifoldEdges, 1);
     EXPECT_EQ(oriented.components, 4);  // the fan's edge is not crossed
+    // Each flat triangle on its own faces +Z: {0,1,2} and {5,6,7} already do, {1,0,4} does
+    // ((0,-1,0) is below the edge, wound 1->0->4 it is counter-clockwise from +Z), {0,1,3}
+    // stands in the y = 0 plane: flat for z, left as it is.
     EXPECT_EQ(oriented.flipped, 0);
+}
+
+TEST(Orientation, TurnsEachPatchOutwards) {
+    // An octahedron wound inwards everywhere, and a flat square seen from behind.
+    fm::Positions positions(10, 3);
+    positions << 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1,  //
+        5, 0, 0, 6, 0, 0, 6, 1, 0, 5, 1, 0;
+    std::vector<fm::Triangle> triangles;
+    for (int top : {4, 5}) {
+        for (auto [a, b] : {std::pair{0, 2}, {2, 1}, {1, 3}, {3, 0}}) {
+            // Outwards on the top half is (a, b, top); (b, a, top) is inwards. The bottom half
+            // gets the mirrored order, inwards too.
+            triangles.push_back(top == 4 ? fm::Triangle{b, a, top} : fm::Triangle{a, b, top});
+        }
+    }
+    triangles.push_back({6, 8, 7});  // clockwise from +Z
+    triangles.push_back({6, 9, 8});
+    const fm::render::OrientedTriangles oriented =
+        fm::render::orientTriangles(positions, triangles);
+    EXPECT_EQ(oriented.components, 2);
+    EXPECT_EQ(oriented.flipped, 10);
+    EXPECT_EQ(inconsistentEdges(oriented.triangles), 0);
+    const fm::Positions normals = fm::render::vertexNormals(positions, oriented.triangles);
+    for (int v = 0; v < 6; ++v) {
+        EXPECT_GT(normals.row(v).dot(positions.row(v)), 0.99) << "vertex " << v;
+    }
+    for (int v = 6; v < 10; ++v) {
+        EXPECT_NEAR(normals(v, 2), 1.0, 1e-12) << "vertex " << v;
+    }
 }
 
 TEST(Orientation, UnusedVerticesGetAFrontFacingNormal) {

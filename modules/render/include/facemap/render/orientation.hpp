@@ -18,10 +18,12 @@ struct OrientedTriangles {
 };
 
 // Makes the winding consistent across every manifold edge (an edge of exactly two triangles),
-// patch by patch. Each patch keeps the orientation most of its triangles had in the file, so a
-// consistently wound mesh comes back unchanged. Degenerate triangles are kept as they are.
-[[nodiscard]] OrientedTriangles orientTriangles(const std::vector<Triangle>& triangles,
-                                                int vertexCount);
+// patch by patch, then turns each patch outwards: its area-weighted triangle normals point
+// away from its centroid (a face mask bulges towards the viewer, a head is closed-ish), and a
+// patch too flat to tell faces +Z, the canonical frame's viewer. Degenerate triangles are kept
+// as they are. Triangles must name vertices of `positions`.
+[[nodiscard]] OrientedTriangles orientTriangles(const Positions& positions,
+                                                const std::vector<Triangle>& triangles);
 
 // Area-weighted vertex normals (unit length). Vertices that no triangle uses, or whose
 // triangles have no area, get +Z (towards the viewer).

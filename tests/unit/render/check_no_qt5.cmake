@@ -1,0 +1,28 @@
+# cmake -DFILES="a;b;c" -P check_no_qt5.cmake
+# Fails if ldd cannot read a file or any of them resolves a Qt 5 library. Debian's VTK and
+# QCustomPlot packages pull Qt 5 in; one stray target (VTK::GUISupportQt, QCustomPlot without
+# the Qt6 suffix) would load two Qt versions into one process.
+if(NOT FILES)
+  message(FATAL_ERROR "no files to check")
+endif()
+set(offenders "")
+foreach(file IN LISTS FILES)
+  execute_process(COMMAND ldd ${file} OUTPUT_VARIABLE libraries RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "ldd failed on ${file}")
+  endif()
+  if(NOT libraries MATCHES "libQt6Core")
+    message(STATUS "${file}: no Qt at all")
+  endif()
+  string(REGEX MATCHALL "libQt5[A-Za-z]*\\.so[^ ]*" qt5 "${libraries}")
+  if(qt5)
+    list(REMOVE_DUPLICATES qt5)
+    list(APPEND offenders "${file}: ${qt5}")
+  endif()
+endforeach()
+if(offenders)
+  string(REPLACE ";" "\n  " text "${offenders}")
+  message(FATAL_ERROR "Qt 5 libraries are linked:\n  ${text}")
+endif()
+list(LENGTH FILES count)
+message(STATUS "no Qt 5 in ${count} files")

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDateTime>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -108,6 +109,7 @@ MainWindow::MainWindow(const pipeline::NodeRegistry& registry, QWidget* parent)
         log_->appendPlainText(QTime::currentTime().toString(QStringLiteral("HH:mm:ss ")) + line);
     });
     connect(runner_, &PipelineRunner::finished, this, &MainWindow::onRunFinished);
+    connect(runner_, &PipelineRunner::nodeEvent, this, &MainWindow::onNodeEvent);
     connect(runner_, &PipelineRunner::pausedChanged, this, [this](bool paused) {
         runState_->setText(paused ? tr("Paused") : tr("Running"));
         updateRunActions();
@@ -125,7 +127,11 @@ MainWindow::MainWindow(const pipeline::NodeRegistry& registry, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-    // Everything that watches the graph goes before the graph does.
+    // Everything that watches the graph goes before the graph does; this window stops
+    // listening first, since tearing down the undo history still signals.
+    model_->undoStack()->disconnect(this);
+    model_->disconnect(this);
+    runner_->disconnect(this);
     delete runner_;
     delete properties_;
     delete view_;
@@ -264,12 +270,18 @@ void MainWindow::createDocks() {
         addDockWidget(area, d);
         return d;
     };
+    // The side columns run the full height; training and log sit under the editor only,
+    // which leaves the editor as wide as a small screen allows.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     palette_ = new NodePalette(graph_->registry(), this);
-    dock(tr("Nodes"), QStringLiteral("paletteDock"), palette_, Qt::LeftDockWidgetArea);
+    QDockWidget* paletteDock =
+        dock(tr("Nodes"), QStringLiteral("paletteDock"), palette_, Qt::LeftDockWidgetArea);
 
     properties_ = new PropertiesPanel(*model_, this);
     QDockWidget* propertiesDock = dock(tr("Properties"), QStringLiteral("propertiesDock"),
-                                       properties_, Qt::RightDockWidgetArea);
+                                       properties_, Qt::LeftDockWidgetArea);
+    splitDockWidget(paletteDock, propertiesDock, Qt::Vertical);
 
     // Source and target faces side by side (the thesis's review layout).
     auto* faces = new QWidget(this);
@@ -280,9 +292,12 @@ void MainWindow::createDocks() {
         auto* box = new QVBoxLayout;
         caption = new QLabel(text, faces);
         caption->setAlignment(Qt::AlignCenter);
+        caption->setWordWrap(true);
+        // Long face names wrap instead of widening the dock.
+        caption->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
         viewport = new FaceViewport(faces);
         viewport->setObjectName(name);
-        viewport->setMinimumSize(200, 200);
+        viewport->setMinimumSize(160, 200);
         box->addWidget(caption);
         box->addWidget(viewport, 1);
         facesLayout->addLayout(box, 1);
@@ -291,7 +306,6 @@ void MainWindow::createDocks() {
     column(targetCaption_, targetViewport_, tr("Target"), QStringLiteral("targetViewport"));
     QDockWidget* facesDock =
         dock(tr("Faces"), QStringLiteral("facesDock"), faces, Qt::RightDockWidgetArea);
-    splitDockWidget(propertiesDock, facesDock, Qt::Vertical);
 
     // Training: the live plot and its controls.
     auto* training = new QWidget(this);
@@ -304,6 +318,16 @@ void MainWindow::createDocks() {
     resumeButton_ = new QPushButton(tr("Resume"), training);
     stopButton_ = new QPushButton(tr("Stop"), training);
     auto* logScale = new QCheckBox(tr("Logarithmic"), training);
+    seriesBox_ = new QComboBox(training);
+    seriesBox_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    seriesBox_->setPlaceholderText(tr("No training yet"));
+    seriesBox_->setToolTip(tr("The trained region the plot shows; the newest follows the run"));
+    connect(seriesBox_, &QComboBox::activated, this, [this](int index) {
+        // Picking the newest series follows the run again; an older one stays put.
+        followLiveSeries_ = index == seriesBox_->count() - 1;
+        showTrainingSeries(seriesBox_->itemText(index));
+    });
+    buttons->addWidget(seriesBox_);
     buttons->addWidget(pauseButton_);
     buttons->addWidget(resumeButton_);
     buttons->addWidget(stopButton_);
@@ -323,9 +347,11 @@ void MainWindow::createDocks() {
     log_->setObjectName(QStringLiteral("log"));
     QDockWidget* logDock =
         dock(tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
-    splitDockWidget(trainingDock, logDock, Qt::Horizontal);
-    resizeDocks({propertiesDock, facesDock}, {300, 420}, Qt::Vertical);
-    resizeDocks({trainingDock}, {230}, Qt::Vertical);
+    tabifyDockWidget(trainingDock, logDock);
+    trainingDock->raise();
+    resizeDocks({paletteDock, propertiesDock}, {250, 450}, Qt::Vertical);
+    resizeDocks({paletteDock, facesDock}, {210, 400}, Qt::Horizontal);
+    resizeDocks({trainingDock}, {240}, Qt::Vertical);
 }
 
 void MainWindow::restoreSettings() {
@@ -434,7 +460,7 @@ void MainWindow::newProject() {
     }
     model_->clear();
     recoveredChanges_ = false;
-    fitnessPlot_->clear();
+    clearTraining();
     setCurrentFile({});
     view_->fitToView();
     statusBar()->showMessage(tr("New project"), 4000);
@@ -458,7 +484,7 @@ bool MainWindow::openProject(const QString& path) {
     }
     recoveredChanges_ = false;
     model_->undoStack()->setClean();
-    fitnessPlot_->clear();
+    clearTraining();
     setCurrentFile(path);
     if (interactive_) {
         addRecentFile(path);
@@ -641,7 +667,7 @@ void MainWindow::startRun(const std::vector<pipeline::NodeId>& targets) {
         for (const auto& port : graph_->kindOf(id).outputs) {
             if (port.type == pipeline::PortType::Parameters &&
                 runner_->evaluator().status(id).state != NodeState::UpToDate) {
-                fitnessPlot_->clear();
+                clearTraining();
             }
         }
     }
@@ -681,9 +707,12 @@ void MainWindow::onRunFinished(bool ok) {
 }
 
 void MainWindow::showFaces() {
-    // The first face-producing node (by id) is the source, the second the target.
+    // The first face-loading node (by id) is the source, the second the target.
     std::vector<std::pair<int, pipeline::PortValue>> faces;
     for (int id : graph_->nodeIds()) {
+        if (graph_->node(id)->kind != pipeline::loadFaceKindId) {
+            continue;
+        }
         const auto& outputs = graph_->kindOf(id).outputs;
         for (int port = 0; port < std::ssize(outputs); ++port) {
             if (outputs[static_cast<std::size_t>(port)].type != pipeline::PortType::Face) {
@@ -715,6 +744,72 @@ void MainWindow::showFaces() {
     }
     if (faces.size() > 1) {
         show(targetViewport_, targetCaption_, tr("Target"), faces[1]);
+    }
+}
+
+QStringList MainWindow::trainingSeries() const {
+    QStringList names;
+    for (int i = 0; i < seriesBox_->count(); ++i) {
+        names << seriesBox_->itemText(i);
+    }
+    return names;
+}
+
+void MainWindow::showTrainingSeries(const QString& series) {
+    const auto found = training_.find(series);
+    if (found == training_.end()) {
+        return;
+    }
+    shownSeries_ = series;
+    seriesBox_->setCurrentText(series);
+    fitnessPlot_->clear();
+    for (const TrainingIteration& record : found->second) {
+        fitnessPlot_->appendIteration(record.iteration, record.swarmBest, record.median);
+    }
+}
+
+void MainWindow::clearTraining() {
+    training_.clear();
+    shownSeries_.clear();
+    followLiveSeries_ = true;
+    seriesBox_->clear();
+    fitnessPlot_->clear();
+}
+
+void MainWindow::onNodeEvent(int node, const QString& topic, const nlohmann::json& data) {
+    if (topic != QLatin1String("training") || !data.is_object()) {
+        return;
+    }
+    try {
+        TrainingIteration record;
+        record.iteration = data.at("iteration").get<int>();
+        for (const auto& value : data.at("swarmBest")) {
+            record.swarmBest.append(value.get<double>());
+        }
+        record.median = data.at("median").get<double>();
+        // Several training nodes: their series are told apart by the node's name.
+        QString series = QString::fromStdString(data.value("region", std::string("training")));
+        int trainingNodes = 0;
+        for (int id : graph_->nodeIds()) {
+            for (const auto& port : graph_->kindOf(id).outputs) {
+                trainingNodes += port.type == pipeline::PortType::Parameters ? 1 : 0;
+            }
+        }
+        if (const pipeline::Node* n = graph_->node(node); n != nullptr && trainingNodes > 1) {
+            series = QString::fromStdString(n->title) + ": " + series;
+        }
+        auto& records = training_[series];
+        records.push_back(record);
+        if (seriesBox_->findText(series) < 0) {
+            seriesBox_->addItem(series);
+        }
+        if (followLiveSeries_ && shownSeries_ != series) {
+            showTrainingSeries(series);  // a new region began: its (one-point) curve
+        } else if (shownSeries_ == series) {
+            fitnessPlot_->appendIteration(record.iteration, record.swarmBest, record.median);
+        }
+    } catch (const std::exception& error) {
+        log_->appendPlainText(tr("Unreadable training data: %1").arg(error.what()));
     }
 }
 

@@ -94,9 +94,13 @@ void NodeItem::updateToolTip() {
     setToolTip(tip);
 }
 
-void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* /*option*/,
+void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
                      QWidget* /*widget*/) {
     const QRectF body(0, 0, layout::nodeWidth, height());
+    // Zoomed far out (a whole pipeline fitted into a small window), small text is noise:
+    // the title grows to fill its bar and port and badge texts are left out.
+    const double detail = option->levelOfDetailFromTransform(painter->worldTransform());
+    const bool overview = detail < 0.55;
     painter->setRenderHint(QPainter::Antialiasing);
 
     // Soft shadow, body, header.
@@ -113,8 +117,12 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* /*option
     painter->setBrush(accent_.darker(135));
     painter->drawPath(header.simplified());
 
-    QFont titleFont = painter->font();
+    const QFont baseFont = painter->font();
+    QFont titleFont = baseFont;
     titleFont.setBold(true);
+    if (overview) {
+        titleFont.setPixelSize(static_cast<int>(layout::headerHeight * 0.7));
+    }
     painter->setFont(titleFont);
     painter->setPen(Qt::white);
     const QRectF titleRect(10, 0, layout::nodeWidth - 20, layout::headerHeight);
@@ -123,18 +131,17 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* /*option
         QFontMetricsF(titleFont).elidedText(title_, Qt::ElideRight, titleRect.width()));
 
     // Port names beside their ports.
-    QFont portFont = painter->font();
-    portFont.setBold(false);
-    portFont.setPointSizeF(portFont.pointSizeF() * 0.9);
+    QFont portFont = baseFont;
+    portFont.setPointSizeF(baseFont.pointSizeF() * 0.9);
     painter->setFont(portFont);
     painter->setPen(QColor(0x30, 0x34, 0x3a));
     const double half = layout::nodeWidth / 2 - 14;
-    for (const PortItem* item : inputs_) {
+    for (const PortItem* item : overview ? std::vector<PortItem*>{} : inputs_) {
         const double y = layout::portTop + item->index() * layout::portRow;
         painter->drawText(QRectF(12, y, half, layout::portRow), Qt::AlignVCenter | Qt::AlignLeft,
                           item->name());
     }
-    for (const PortItem* item : outputs_) {
+    for (const PortItem* item : overview ? std::vector<PortItem*>{} : outputs_) {
         const double y = layout::portTop + item->index() * layout::portRow;
         painter->drawText(QRectF(layout::nodeWidth - 12 - half, y, half, layout::portRow),
                           Qt::AlignVCenter | Qt::AlignRight, item->name());
@@ -161,10 +168,13 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* /*option
     } else if (status_.state == NodeState::Failed && !status_.message.empty()) {
         text += ": " + QString::fromStdString(status_.message);
     }
-    painter->setPen(color.darker(160));
-    const QRectF textRect = badge.adjusted(18, 0, -4, 0);
-    painter->drawText(textRect, Qt::AlignVCenter | Qt::AlignLeft,
-                      QFontMetricsF(portFont).elidedText(text, Qt::ElideRight, textRect.width()));
+    if (!overview) {
+        painter->setPen(color.darker(160));
+        const QRectF textRect = badge.adjusted(18, 0, -4, 0);
+        painter->drawText(
+            textRect, Qt::AlignVCenter | Qt::AlignLeft,
+            QFontMetricsF(portFont).elidedText(text, Qt::ElideRight, textRect.width()));
+    }
 
     // Outline, thicker when selected.
     painter->setBrush(Qt::NoBrush);

@@ -76,6 +76,15 @@ bool PipelineRunner::start(const std::vector<pipeline::NodeId>& targets,
         QMetaObject::invokeMethod(
             this, [this, text] { emit logMessage(text); }, Qt::QueuedConnection);
     };
+    options.onEvent = [this](pipeline::NodeId node, const std::string& topic,
+                             const nlohmann::json& data) {
+        QMetaObject::invokeMethod(
+            this,
+            [this, node, text = QString::fromStdString(topic), data] {
+                emit nodeEvent(node, text, data);
+            },
+            Qt::QueuedConnection);
+    };
     running_ = true;
     try {
         evaluator_->start(targets, options, [this](bool ok) {

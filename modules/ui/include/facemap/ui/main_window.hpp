@@ -7,12 +7,16 @@
 
 #include <QMainWindow>
 #include <QStringList>
+#include <QVector>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "facemap/pipeline/graph.hpp"
 
 class QAction;
+class QComboBox;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
@@ -68,6 +72,10 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] FaceViewport* sourceViewport() const { return sourceViewport_; }
     [[nodiscard]] FaceViewport* targetViewport() const { return targetViewport_; }
     [[nodiscard]] QAction* runAction() const { return run_; }
+    // The training runs seen (one per trained region) and the one the plot shows.
+    [[nodiscard]] QStringList trainingSeries() const;
+    [[nodiscard]] QString shownTrainingSeries() const { return shownSeries_; }
+    void showTrainingSeries(const QString& series);
     [[nodiscard]] QAction* cancelAction() const { return cancel_; }
 
     // Autosave: the interval, the file this window writes, a write now (what the timer does).
@@ -109,6 +117,8 @@ class MainWindow : public QMainWindow {
     void startRun(const std::vector<pipeline::NodeId>& targets);
     void onRunFinished(bool ok);
     void showFaces();
+    void onNodeEvent(int node, const QString& topic, const nlohmann::json& data);
+    void clearTraining();
     [[nodiscard]] QString outputDirectory() const;
     [[nodiscard]] QString provenanceHtml() const;
 
@@ -129,6 +139,7 @@ class MainWindow : public QMainWindow {
     QPushButton* pauseButton_ = nullptr;
     QPushButton* resumeButton_ = nullptr;
     QPushButton* stopButton_ = nullptr;
+    QComboBox* seriesBox_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QTimer* autosaveTimer_ = nullptr;
@@ -147,6 +158,16 @@ class MainWindow : public QMainWindow {
     QAction* zoomIn_ = nullptr;
     QAction* zoomOut_ = nullptr;
     QAction* about_ = nullptr;
+
+    // Every training iteration received, per series ("region" or "node: region").
+    struct TrainingIteration {
+        int iteration = 0;
+        QVector<double> swarmBest;
+        double median = 0.0;
+    };
+    std::map<QString, std::vector<TrainingIteration>> training_;
+    QString shownSeries_;
+    bool followLiveSeries_ = true;
 
     QString currentFile_;
     bool interactive_ = true;

@@ -1,7 +1,8 @@
 #pragma once
 // Runs a graph on the evaluator's worker thread and hands everything it reports to the GUI
 // thread through queued calls: node states (coalesced, so a node reporting progress a
-// thousand times a second costs one update per event-loop turn), log lines, the end.
+// thousand times a second costs one update per event-loop turn), published data such as
+// training iterations, log lines, the end.
 // Pause holds the worker at its next progress report; stop cancels.
 
 #include <QObject>
@@ -10,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "facemap/pipeline/evaluator.hpp"
@@ -37,6 +39,8 @@ class PipelineRunner : public QObject {
   signals:
     void nodeStatusChanged(int node, const fm::pipeline::NodeStatus& status);
     void logMessage(const QString& message);
+    // What a node published while running (topic "training": one PSO iteration).
+    void nodeEvent(int node, const QString& topic, const nlohmann::json& data);
     void started();
     void pausedChanged(bool paused);
     void finished(bool ok);
@@ -59,3 +63,4 @@ class PipelineRunner : public QObject {
 }  // namespace fm::ui
 
 Q_DECLARE_METATYPE(fm::pipeline::NodeStatus)
+Q_DECLARE_METATYPE(nlohmann::json)

@@ -1,0 +1,35 @@
+# GUI tests (QtTest). They need a display; CI runs them under
+#   xvfb-run -a -s "-screen 0 1280x800x24" ctest -L gui
+# facemap_gui_test(name SOURCES ... LIBRARIES ...)
+function(facemap_gui_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} Qt6::Test facemap_warnings)
+  target_compile_definitions(${name} PRIVATE
+    FACEMAP_TEST_DATA="${FACEMAP_TEST_DATA}" FACEMAP_RESOURCES="${FACEMAP_RESOURCES}"
+    FACEMAP_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  set_target_properties(${name} PROPERTIES AUTOMOC ON
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 180)
+endfunction()
+
+# The studio shell: node editor, properties, plot, main window, the studio executable.
+facemap_gui_test(test_gui_node_editor SOURCES test_node_editor.cpp toy_kinds.hpp
+                 LIBRARIES FaceMap::ui)
+facemap_gui_test(test_gui_fitness_plot SOURCES test_fitness_plot.cpp
+                 LIBRARIES FaceMap::ui QCustomPlotQt6::QCustomPlotQt6)
+target_compile_definitions(test_gui_fitness_plot PRIVATE QCUSTOMPLOT_USE_LIBRARY)
+facemap_gui_test(test_gui_main_window SOURCES test_main_window.cpp toy_kinds.hpp
+                 LIBRARIES FaceMap::ui FaceMap::io)
+facemap_gui_test(test_gui_studio SOURCES test_studio.cpp LIBRARIES FaceMap::io Qt6::Gui)
+add_dependencies(test_gui_studio facemap-studio candide3)
+target_compile_definitions(test_gui_studio PRIVATE
+  FACEMAP_STUDIO="$<TARGET_FILE:facemap-studio>")
+
+# The Qt 6 <-> VTK viewport bridge; once more at device pixel ratio 2.
+facemap_gui_test(test_gui_face_viewport SOURCES test_face_viewport.cpp
+                 LIBRARIES FaceMap::ui FaceMap::render FaceMap::io)
+add_test(NAME test_gui_face_viewport_hidpi COMMAND test_gui_face_viewport)
+set_tests_properties(test_gui_face_viewport_hidpi PROPERTIES LABELS gui TIMEOUT 180
+                     ENVIRONMENT QT_SCALE_FACTOR=2)

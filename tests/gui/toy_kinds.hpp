@@ -1,0 +1,132 @@
+#pragma once
+// Small node kinds for the studio's GUI tests: numbers carried on Face ports, a kind of
+// another port type (for refused connections), a failing kind, a slow kind that reports
+// progress (for pause, resume and stop), and one setting of every type.
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "facemap/core/progress.hpp"
+#include "facemap/pipeline/graph.hpp"
+
+namespace toy {
+
+using namespace fm::pipeline;
+
+inline NodeRegistry makeRegistry() {
+    NodeRegistry registry;
+    NodeKind number;
+    number.id = "number";
+    number.title = "Number";
+    number.category = "Sources";
+    number.description = "A constant";
+    number.outputs = {{"value", PortType::Face}};
+    number.settings = {
+        {"value", "Value", SettingType::Number, 1.0, {}, "the number", -100, 100},
+        {"label", "Label", SettingType::String, "x", {}, "", -1e300, 1e300},
+        {"mode", "Mode", SettingType::Choice, "plain", {"plain", "double"}, "", -1e300, 1e300},
+        {"enabled", "Enabled", SettingType::Boolean, true, {}, "", -1e300, 1e300},
+        {"count", "Count", SettingType::Integer, 3, {}, "", 0, 10},
+        {"weights",
+         "Weights",
+         SettingType::NumberList,
+         nlohmann::json::array({1.0, 2.0}),
+         {},
+         "",
+         -1e300,
+         1e300},
+        {"names", "Names", SettingType::StringList, nlohmann::json::array(), {}, "", -1e300, 1e300},
+        {"file", "File", SettingType::Path, "", {}, "", -1e300, 1e300}};
+    number.compute = [](const NodeContext& context) {
+        double value = context.settings["value"].get<double>();
+        if (context.settings["mode"] == "double") {
+            value *= 2;
+        }
+        return std::vector<PortValue>{PortValue::make(PortType::Face, value)};
+    };
+    registry.add(number);
+
+    NodeKind add;
+    add.id = "add";
+    add.title = "Add";
+    add.category = "Arithmetic";
+    add.inputs = {{"a", PortType::Face}, {"b", PortType::Face}};
+    add.optionalInputs = {false, true};
+    add.outputs = {{"sum", PortType::Face}};
+    add.compute = [](const NodeContext& context) {
+        double sum = context.inputs[0]->as<double>();
+        if (context.inputs[1]) {
+            sum += context.inputs[1]->as<double>();
+        }
+        return std::vector<PortValue>{PortValue::make(PortType::Face, sum)};
+    };
+    registry.add(add);
+
+    NodeKind regions;
+    regions.id = "regions";
+    regions.title = "Regions";
+    regions.category = "Sinks";
+    regions.inputs = {{"labels", PortType::Regions}};
+    regions.compute = [](const NodeContext&) { return std::vector<PortValue>{}; };
+    registry.add(regions);
+
+    NodeKind fail;
+    fail.id = "fail";
+    fail.title = "Fail";
+    fail.category = "Arithmetic";
+    fail.inputs = {{"in", PortType::Face}};
+    fail.outputs = {{"out", PortType::Face}};
+    fail.compute = [](const NodeContext&) -> std::vector<PortValue> {
+        throw std::runtime_error("the node broke on purpose");
+    };
+    registry.add(fail);
+
+    NodeKind slow;
+    slow.id = "slow";
+    slow.title = "Slow";
+    slow.category = "Arithmetic";
+    slow.inputs = {{"in", PortType::Face}};
+    slow.outputs = {{"out", PortType::Face}};
+    slow.compute = [](const NodeContext& context) -> std::vector<PortValue> {
+        for (int i = 0; i < 4000; ++i) {
+            if (!context.progress(i / 4000.0, "working")) {
+                throw fm::Cancelled{};
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        return {*context.inputs[0]};
+    };
+    registry.add(slow);
+
+    // Publishes a PSO-like run per region: each swarm's best and their median per iteration.
+    NodeKind train;
+    train.id = "train";
+    train.title = "Train";
+    train.category = "Arithmetic";
+    train.inputs = {{"in", PortType::Face}};
+    train.outputs = {{"parameters", PortType::Parameters}};
+    train.settings = {{"iterations", "Iterations", SettingType::Integer, 40, {}, "", 1, 10000}};
+    train.compute = [](const NodeContext& context) -> std::vector<PortValue> {
+        const int iterations = context.settings["iterations"].get<int>();
+        for (const char* region : {"mouth", "eyes"}) {
+            for (int i = 1; i <= iterations; ++i) {
+                const std::vector<double> best{1.0 / i, 2.0 / i, 3.0 / i};
+                context.publish("training", {{"region", region},
+                                             {"iteration", i},
+                                             {"swarmBest", best},
+                                             {"median", 2.0 / i}});
+                if (!context.progress(i / double(iterations), region)) {
+                    throw fm::Cancelled{};
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            }
+        }
+        return {PortValue::make(PortType::Parameters, 0)};
+    };
+    registry.add(train);
+    return registry;
+}
+
+}  // namespace toy

@@ -150,11 +150,20 @@ MappingParameters MappingParameters::fromPosition(std::span<const double> positi
     return parameters;
 }
 
+// The manual parameter set (thesis 4.1 compares the PSO against "default manual parameters").
+// Every weight 1: no membership function is favoured. r_s = 2, about a quarter of the diameter
+// of the weighted descriptor space (sqrt(4 * 17) = 8.2): 4-6 static clusters on the shipped
+// faces' regions instead of one per vertex. r_d = 0.5, about a seventeenth of the diameter of
+// the per-cluster error space (sqrt(8^2 + 3^2) = 8.5): fine enough that a target movement in
+// the right direction forms a cluster of its own (with r_d = 1 one cluster swallows the
+// candidates and the smallest distance error alone decides: CANDIDE's brow lowerer then maps
+// to a frontalis instead of the corrugator). Chosen among round values on candide3 -> waters;
+// README "Mapping" lists the parts it gives there.
 MappingParameters MappingParameters::manualDefaults() {
     DirectionParameters half;
     half.weights.fill(1.0);
-    half.staticRadius = 0.5;
-    half.dynamicRadius = 0.25;
+    half.staticRadius = 2.0;
+    half.dynamicRadius = 0.5;
     return {half, half};
 }
 

@@ -3,4 +3,5 @@ facemap_test(test_fec_subclust SOURCES test_subclust.cpp LIBRARIES FaceMap::fec)
 facemap_test(test_fec_mapping SOURCES test_mapping.cpp LIBRARIES FaceMap::fec)
 # On the shipped faces, through their plugins.
 facemap_test(test_fec_faces SOURCES test_faces.cpp LIBRARIES FaceMap::fec FaceMap::plugin)
-add_dependencies(test_fec_faces candide3)
+add_dependencies(test_fec_faces candide3 waters)
+facemap_test(test_fec_mapping_table SOURCES test_mapping_table.cpp LIBRARIES FaceMap::fec_io)

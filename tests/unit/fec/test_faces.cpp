@@ -37,6 +37,17 @@ const Face& candide() {
     return face;
 }
 
+const Face& waters() {
+    static const Face face = [] {
+        static fm::PluginManager manager;
+        manager.loadDefaults();
+        Face f{manager.loadFace("waters"), {}};
+        f.set = fm::extractExpressions(*f.loaded.model, {});
+        return f;
+    }();
+    return face;
+}
+
 std::array<double, 32> zeroRadii() {
     MappingParameters p;
     p.forward.weights.fill(1.0);
@@ -183,6 +194,58 @@ TEST(Candide3SelfMapping, EyesClosedAndLidTightenerAtAQuarterAreAlike) {
                   (std::set<std::string>{"AUV6_eyes_closed@0.25", "AUV7_lid_tightener@0.25"}));
         EXPECT_EQ(groupOf(problem, "AUV6_eyes_closed@0.5"), std::set<std::string>{});
     }
+}
+
+// The documented manual parameters give a non-trivial mapping of CANDIDE-3 onto Waters' face
+// in every region the thesis mapped, and the semantically expected muscles where the two faces
+// share a movement.
+TEST(Candide3ToWaters, ManualParametersMapEveryRegionNonTrivially) {
+    const Face& c = candide();
+    const Face& w = waters();
+    const auto position = MappingParameters::manualDefaults().position();
+    for (const char* name : {"mouth", "jaw", "left_eyebrow", "right_eyebrow"}) {
+        SCOPED_TRACE(name);
+        const RegionProblem problem(c.set, c.region(name), w.set, w.region(name));
+        fm::fec::Workspace scratch;
+        const auto e = problem.evaluate(position, scratch);
+        EXPECT_EQ(problem.fitness(position, scratch), e.parts.fitness);
+        EXPECT_GE(e.parts.m2, 5);         // several distinct targets used
+        EXPECT_GE(e.parts.nRestored, 3);  // and some expressions come back exactly
+        EXPECT_LT(e.parts.failedForward, e.parts.m1);
+        EXPECT_LT(e.parts.fitness, 3.0);  // all failed, nothing restored would be 4
+        EXPECT_GT(e.parts.fitMap, 0.0);
+    }
+}
+
+std::string targetOf(const RegionProblem& problem, const fm::fec::RegionEvaluation& e,
+                     const std::string& source) {
+    const auto& labels = problem.source().expressionLabels;
+    const auto at = std::find(labels.begin(), labels.end(), source);
+    if (at == labels.end()) {
+        return "(no such source expression)";
+    }
+    const int t = e.forward.target[static_cast<std::size_t>(at - labels.begin())];
+    return t < 0 ? "failed" : problem.target().expressionLabels[static_cast<std::size_t>(t)];
+}
+
+TEST(Candide3ToWaters, ManualParametersPickTheMatchingMuscles) {
+    const Face& c = candide();
+    const Face& w = waters();
+    const auto position = MappingParameters::manualDefaults().position();
+    const RegionProblem jaw(c.set, c.region("jaw"), w.set, w.region("jaw"));
+    const auto j = jaw.evaluate(position);
+    EXPECT_EQ(targetOf(jaw, j, "AUV11_jaw_drop@0.5"), "jaw_rotation@0.5");
+    EXPECT_EQ(targetOf(jaw, j, "FAP3_open_jaw@1"), "jaw_rotation@1");
+    // CANDIDE's left is the subject's left; Waters names its muscles from the viewer's side.
+    const RegionProblem brow(c.set, c.region("left_eyebrow"), w.set, w.region("left_eyebrow"));
+    const auto b = brow.evaluate(position);
+    EXPECT_EQ(targetOf(brow, b, "AUV5_outer_brow_raiser@1"), "Right_Frontalis_Major@1");
+    EXPECT_EQ(targetOf(brow, b, "AUV3_brow_lowerer@1").rfind("Right_Lateral_Corigator", 0), 0u);
+    const RegionProblem mouth(c.set, c.region("mouth"), w.set, w.region("mouth"));
+    const auto m = mouth.evaluate(position);
+    EXPECT_EQ(targetOf(mouth, m, "AUV11_jaw_drop@0.5").rfind("jaw_rotation", 0), 0u);
+    EXPECT_NE(targetOf(mouth, m, "AUV14_lip_corner_depressor@1").find("Angular_Depressor"),
+              std::string::npos);
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ struct MappingParameters {
     [[nodiscard]] static MappingParameters fromPosition(std::span<const double> position);
 
     // The documented "manual" parameter set (see mapping_options.cpp for the reasoning):
-    // every weight 1, r_s = 0.5, r_d = 0.25 in both directions.
+    // every weight 1, r_s = 2, r_d = 0.5 in both directions.
     [[nodiscard]] static MappingParameters manualDefaults();
 };
 

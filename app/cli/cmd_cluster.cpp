@@ -129,6 +129,13 @@ std::vector<double> parseList(const std::string& text, const std::string& option
     return out;
 }
 
+// Shortest text that reads back as the same double.
+std::string shortest(double x) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+    return std::string(buffer, end);
+}
+
 }  // namespace
 
 void addClusterCommand(CLI::App& app, CliContext& context) {
@@ -203,15 +210,15 @@ void addClusterCommand(CLI::App& app, CliContext& context) {
                 std::cout << ',' << name;
             }
             std::cout << (verbose ? ",potential,ratio\n" : "\n");
-            std::cout << std::setprecision(17);
             for (std::size_t c = 0; c < result.centreRows.size(); ++c) {
                 std::cout << result.centreRows[c] + 1;
                 for (int k = 0; k < dims; ++k) {
-                    std::cout << ',' << result.centres(static_cast<Eigen::Index>(c), k);
+                    std::cout << ',' << shortest(result.centres(static_cast<Eigen::Index>(c), k));
                 }
                 if (verbose) {
-                    std::cout << ',' << result.acceptedPotentials[c] << ','
-                              << result.acceptedPotentials[c] / result.acceptedPotentials[0];
+                    std::cout << ',' << shortest(result.acceptedPotentials[c]) << ','
+                              << shortest(result.acceptedPotentials[c] /
+                                          result.acceptedPotentials[0]);
                 }
                 std::cout << '\n';
             }

@@ -5,6 +5,7 @@
 // One reflexive mapping per region (ALGORITHM.md §3-§6): prints the fitness and its parts,
 // writes the mapping table.
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -147,15 +148,18 @@ void printRegion(const fec::RegionMapping& m, const fec::RegionProblem& problem,
     }
 }
 
+// Shortest text that reads back as the same double.
+std::string shortest(double x) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+    return std::string(buffer, end);
+}
+
 // --explain: the intermediate matrices of one direction as CSV files.
 void writeExplanation(const std::filesystem::path& dir, const std::string& stem,
                       const fec::DirectionExplanation& x, const fec::FaceRegionSummary& from,
                       const fec::FaceRegionSummary& to) {
-    auto open = [] {
-        std::ostringstream out;
-        out << std::setprecision(17);
-        return out;
-    };
+    auto open = [] { return std::ostringstream(); };
     auto write = [&](const std::string& name, const std::ostringstream& text) {
         io::writeFileAtomically(dir / (stem + "_" + name + ".csv"), text.str());
     };
@@ -169,7 +173,7 @@ void writeExplanation(const std::filesystem::path& dir, const std::string& stem,
         for (Eigen::Index i = 0; i < s.rows(); ++i) {
             out << face.activeVertices[static_cast<std::size_t>(i)];
             for (Eigen::Index k = 0; k < s.cols(); ++k) {
-                out << ',' << s(i, k);
+                out << ',' << shortest(s(i, k));
             }
             out << '\n';
         }
@@ -189,7 +193,7 @@ void writeExplanation(const std::filesystem::path& dir, const std::string& stem,
             out << c << ',' << (x.clusteredTarget ? "target" : "source") << ','
                 << face.activeVertices[static_cast<std::size_t>(x.centreRows[c])];
             for (Eigen::Index k = 0; k < x.centres.cols(); ++k) {
-                out << ',' << x.centres(static_cast<Eigen::Index>(c), k);
+                out << ',' << shortest(x.centres(static_cast<Eigen::Index>(c), k));
             }
             out << '\n';
         }
@@ -205,7 +209,7 @@ void writeExplanation(const std::filesystem::path& dir, const std::string& stem,
         for (Eigen::Index i = 0; i < w.rows(); ++i) {
             out << face.activeVertices[static_cast<std::size_t>(i)];
             for (Eigen::Index c = 0; c < w.cols(); ++c) {
-                out << ',' << w(i, c);
+                out << ',' << shortest(w(i, c));
             }
             out << '\n';
         }
@@ -221,10 +225,11 @@ void writeExplanation(const std::filesystem::path& dir, const std::string& stem,
             const bool centre =
                 std::find(sel.centreRows.begin(), sel.centreRows.end(), b) != sel.centreRows.end();
             out << from.expressionLabels[a] << ','
-                << to.expressionLabels[static_cast<std::size_t>(b)] << ',' << sel.errorPoints(b, 0)
-                << ',' << sel.errorPoints(b, 1) << ',' << sel.addedMovement[b] << ','
-                << sel.rejectionBound[b] << ',' << (sel.passed[static_cast<std::size_t>(b)] ? 1 : 0)
-                << ',' << sel.cluster[static_cast<std::size_t>(b)] << ',' << (centre ? 1 : 0) << ','
+                << to.expressionLabels[static_cast<std::size_t>(b)] << ','
+                << shortest(sel.errorPoints(b, 0)) << ',' << shortest(sel.errorPoints(b, 1)) << ','
+                << shortest(sel.addedMovement[b]) << ',' << shortest(sel.rejectionBound[b]) << ','
+                << (sel.passed[static_cast<std::size_t>(b)] ? 1 : 0) << ','
+                << sel.cluster[static_cast<std::size_t>(b)] << ',' << (centre ? 1 : 0) << ','
                 << (sel.chosenRow == b ? 1 : 0) << '\n';
         }
     }
@@ -261,11 +266,15 @@ void addMapCommand(CLI::App& app, CliContext& context) {
     command->add_option("--params", o->parameters,
                         "facemap.mapping-parameters or facemap.mapping-table JSON (default: the "
                         "manual parameter set)");
-    command->add_option("--criterion", o->criterion,
-                        "Rejection criterion for every region: angle or neutral (default: "
-                        "neutral for mouth, angle otherwise)");
-    command->add_option("--distance-normalisation", o->distanceNormalisation, "vertex or region");
-    command->add_option("--fit-map-failed", o->fitMapFailed, "neutral or skip");
+    command
+        ->add_option("--criterion", o->criterion,
+                     "Rejection criterion for every region: angle or neutral (default: "
+                     "neutral for mouth, angle otherwise)")
+        ->check(CLI::IsMember({"angle", "neutral"}));
+    command->add_option("--distance-normalisation", o->distanceNormalisation, "vertex or region")
+        ->check(CLI::IsMember({"vertex", "region"}));
+    command->add_option("--fit-map-failed", o->fitMapFailed, "neutral or skip")
+        ->check(CLI::IsMember({"neutral", "skip"}));
     command->add_option("--intensities", o->intensities, "Extraction intensities")
         ->capture_default_str();
     command->add_option("-o,--output", o->output, "Write the facemap.mapping-table JSON");
@@ -313,8 +322,9 @@ void addMapCommand(CLI::App& app, CliContext& context) {
             }
             nlohmann::json printed = nlohmann::json::array();
             for (const std::string& name : o->regions) {
-                const fec::RegionProblem problem(source.set, regionOf(source, name, "source"),
-                                                 target.set, regionOf(target, name, "target"),
+                const Region& sourceRegion = regionOf(source, name, "source");
+                const Region& targetRegion = regionOf(target, name, "target");
+                const fec::RegionProblem problem(source.set, sourceRegion, target.set, targetRegion,
                                                  options);
                 const fec::MappingParameters parameters =
                     o->parameters.empty() ? fec::MappingParameters::manualDefaults()

@@ -1,5 +1,6 @@
 #include "facemap/fec/mapping_table_io.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -201,10 +202,11 @@ std::string csvField(const std::string& text) {
     return quoted + "\"";
 }
 
+// Shortest text that reads back as the same double.
 std::string number(double x) {
-    std::ostringstream s;
-    s << std::setprecision(17) << x;
-    return s.str();
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+    return std::string(buffer, end);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
+#include <QMimeData>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTimer>
@@ -92,6 +93,7 @@ class TestNodeEditor : public QObject {
     void pasteOfForeignTextChangesNothing();
     void contextMenuAddsANode();
     void paletteListsKindsByCategoryAndFilters();
+    void kindDraggedFromThePaletteIsAddedWhereItDrops();
     void settingsEditsGoThroughTheUndoStack();
     void refusedSettingShowsItsReasonInline();
     void wheelZoomsMiddleDragPansAndFitShowsEverything();
@@ -388,6 +390,46 @@ void TestNodeEditor::paletteListsKindsByCategoryAndFilters() {
     emit tree->itemActivated(slow, 0);
     QCOMPARE(requests.count(), 1);
     QCOMPARE(requests.first().at(0).toString(), QString("slow"));
+}
+
+void TestNodeEditor::kindDraggedFromThePaletteIsAddedWhereItDrops() {
+    // The palette offers a kind as drag data...
+    fm::ui::NodePalette palette(registry_);
+    QTreeWidgetItem* add = palette.tree()->topLevelItem(1)->child(0);
+    QCOMPARE(add->text(0), QString("Add"));
+    const QModelIndex index =
+        palette.tree()->model()->index(0, 0, palette.tree()->model()->index(1, 0));
+    std::unique_ptr<QMimeData> data(palette.tree()->model()->mimeData({index}));
+    QVERIFY(data != nullptr);
+    QCOMPARE(data->data(NodeEditorView::kindMimeType), QByteArray("add"));
+
+    // ...and the editor adds that kind where it is dropped, as one undo step.
+    Editor e(registry_);
+    const QPoint where = e.view.mapFromScene(QPointF(300, 300));
+    QDragEnterEvent enter(where, Qt::CopyAction, data.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(e.view.viewport(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDragMoveEvent move(where, Qt::CopyAction, data.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(e.view.viewport(), &move);
+    QVERIFY(move.isAccepted());
+    QDropEvent drop(QPointF(where), Qt::CopyAction, data.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(e.view.viewport(), &drop);
+    QCOMPARE(e.graph.nodeIds().size(), std::size_t(1));
+    const fm::pipeline::Node* node = e.graph.node(e.graph.nodeIds().front());
+    QCOMPARE(node->kind, std::string("add"));
+    QVERIFY(e.scene.nodeRect(node->id).contains(QPointF(300, 300)));
+    QCOMPARE(e.model.undoStack()->count(), 1);
+    // Data that is not a node kind is not taken: the move is refused, a drop adds nothing.
+    QMimeData text;
+    text.setText("hello");
+    QDragEnterEvent otherEnter(where, Qt::CopyAction, &text, Qt::LeftButton, {});
+    QApplication::sendEvent(e.view.viewport(), &otherEnter);
+    QDragMoveEvent otherMove(where, Qt::CopyAction, &text, Qt::LeftButton, {});
+    QApplication::sendEvent(e.view.viewport(), &otherMove);
+    QVERIFY(!otherMove.isAccepted());
+    QDropEvent otherDrop(QPointF(where), Qt::CopyAction, &text, Qt::LeftButton, {});
+    QApplication::sendEvent(e.view.viewport(), &otherDrop);
+    QCOMPARE(e.graph.nodeIds().size(), std::size_t(1));
 }
 
 void TestNodeEditor::settingsEditsGoThroughTheUndoStack() {

@@ -33,6 +33,7 @@
 #include "facemap/core/face_model.hpp"
 #include "facemap/io/json_document.hpp"
 #include "facemap/pipeline/node_kinds.hpp"
+#include "facemap/pipeline/project.hpp"
 #include "facemap/ui/face_viewport.hpp"
 #include "facemap/ui/fitness_plot.hpp"
 #include "facemap/ui/node_editor_model.hpp"
@@ -52,10 +53,6 @@ constexpr int maximumRecentFiles = 8;
 const char* const recentKey = "recentFiles";
 const char* const lastFolderKey = "lastFolder";
 const char* const projectFilter = "FaceMap projects (*.fmproj);;All files (*)";
-
-io::DocumentType projectType() {
-    return {MainWindow::projectFormat, MainWindow::projectVersion};
-}
 
 QString recoveryDirectory() {
     return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
@@ -473,7 +470,7 @@ bool MainWindow::openProject(const QString& path) {
     }
     try {
         const nlohmann::json document =
-            io::readJsonDocument(std::filesystem::path(path.toStdString()), projectType());
+            io::readJsonDocument(std::filesystem::path(path.toStdString()), pipeline::kProjectDocument);
         model_->load(document, path.toStdString());
     } catch (const std::exception& error) {
         // fm::Error already names the file and the field; anything else gets the file.
@@ -513,8 +510,7 @@ bool MainWindow::saveProjectAs(const QString& requested) {
         path += QStringLiteral(".fmproj");
     }
     try {
-        io::writeJsonDocument(std::filesystem::path(path.toStdString()), projectType(),
-                              graph_->toJson());
+        pipeline::saveProject(std::filesystem::path(path.toStdString()), *graph_);
     } catch (const std::exception& error) {
         reportError(tr("Cannot Save Project"), QString::fromUtf8(error.what()));
         return false;
@@ -553,7 +549,7 @@ void MainWindow::autosave() {
     body["savedAt"] = QDateTime::currentDateTime().toString(Qt::ISODate).toStdString();
     try {
         QDir().mkpath(recoveryDirectory());
-        io::writeJsonDocument(std::filesystem::path(path.toStdString()), projectType(),
+        io::writeJsonDocument(std::filesystem::path(path.toStdString()), pipeline::kProjectDocument,
                               std::move(body));
     } catch (const std::exception& error) {
         // Autosave runs from a timer: tell the log, never interrupt with a dialog.
@@ -584,7 +580,7 @@ bool MainWindow::offerRecovery() {
         QString savedAt;
         try {
             const nlohmann::json document =
-                io::readJsonDocument(std::filesystem::path(path.toStdString()), projectType());
+                io::readJsonDocument(std::filesystem::path(path.toStdString()), pipeline::kProjectDocument);
             original = QString::fromStdString(document.value("recoveryOf", ""));
             savedAt = QString::fromStdString(document.value("savedAt", ""));
         } catch (const std::exception& error) {
@@ -619,7 +615,7 @@ bool MainWindow::recoverFrom(const QString& recoveryPath) {
     QString original;
     try {
         const nlohmann::json document =
-            io::readJsonDocument(std::filesystem::path(recoveryPath.toStdString()), projectType());
+            io::readJsonDocument(std::filesystem::path(recoveryPath.toStdString()), pipeline::kProjectDocument);
         model_->load(document, recoveryPath.toStdString());
         original = QString::fromStdString(document.value("recoveryOf", ""));
     } catch (const std::exception& error) {

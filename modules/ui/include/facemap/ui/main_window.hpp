@@ -37,9 +37,6 @@ class PropertiesPanel;
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    static constexpr const char* projectFormat = "facemap.project";
-    static constexpr int projectVersion = 1;
-
     explicit MainWindow(const pipeline::NodeRegistry& registry, QWidget* parent = nullptr);
     ~MainWindow() override;
 

@@ -5,7 +5,9 @@
 #include <QAction>
 #include <QDialog>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
@@ -23,6 +25,7 @@
 #include "facemap/ui/node_editor_model.hpp"
 #include "facemap/ui/node_editor_scene.hpp"
 #include "facemap/ui/pipeline_runner.hpp"
+#include "facemap/ui/properties_panel.hpp"
 #include "toy_kinds.hpp"
 
 using fm::pipeline::NodeState;
@@ -61,6 +64,7 @@ class TestMainWindow : public QObject {
     void pauseHoldsTheRunAndStopCancelsIt();
     void trainingIterationsReachThePlotPerRegion();
     void refusedConnectionReasonReachesTheStatusBar();
+    void selectingANodeShowsItsSettings();
     void aboutNamesTheVersionAndTheFacesProvenance();
 };
 
@@ -336,6 +340,32 @@ void TestMainWindow::refusedConnectionReasonReachesTheStatusBar() {
     QVERIFY(!window.model().connectPorts({a, 0, sink, 0}));
     QVERIFY2(window.statusBar()->currentMessage().contains("cannot connect face output"),
              qPrintable(window.statusBar()->currentMessage()));
+}
+
+void TestMainWindow::selectingANodeShowsItsSettings() {
+    MainWindow window(registry_);
+    window.setInteractive(false);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    buildSum(window);
+    window.fitToView();
+    QCOMPARE(window.properties()->node(), 0);
+    window.scene()->selectNodes({2});
+    QCOMPARE(window.properties()->node(), 2);
+    auto* value = qobject_cast<QDoubleSpinBox*>(window.properties()->editor("value"));
+    QVERIFY(value != nullptr);
+    QCOMPARE(value->value(), 4.0);
+    QCOMPARE(window.properties()->titleEdit()->text(), QString("Number"));
+    // Two selected: no single node to edit.
+    window.scene()->selectNodes({1, 2});
+    QCOMPARE(window.properties()->node(), 0);
+    window.scene()->selectNodes({2});
+    // For a person to look at: the window with a node selected and its settings.
+    QTest::qWait(100);
+    QVERIFY(window.grab().save(QString(FACEMAP_BINARY_DIR) + "/tests/studio-properties.png"));
+    // Deleting the shown node empties the panel.
+    window.model().remove({2}, {});
+    QCOMPARE(window.properties()->node(), 0);
 }
 
 void TestMainWindow::aboutNamesTheVersionAndTheFacesProvenance() {

@@ -299,8 +299,10 @@ void MainWindow::createDocks() {
         box->addWidget(viewport, 1);
         facesLayout->addLayout(box, 1);
     };
-    column(sourceCaption_, sourceViewport_, tr("Source"), QStringLiteral("sourceViewport"));
-    column(targetCaption_, targetViewport_, tr("Target"), QStringLiteral("targetViewport"));
+    column(sourceCaption_, sourceViewport_, tr("Source: shown after a run"),
+           QStringLiteral("sourceViewport"));
+    column(targetCaption_, targetViewport_, tr("Target: shown after a run"),
+           QStringLiteral("targetViewport"));
     QDockWidget* facesDock =
         dock(tr("Faces"), QStringLiteral("facesDock"), faces, Qt::RightDockWidgetArea);
 
@@ -469,8 +471,8 @@ bool MainWindow::openProject(const QString& path) {
         return false;
     }
     try {
-        const nlohmann::json document =
-            io::readJsonDocument(std::filesystem::path(path.toStdString()), pipeline::kProjectDocument);
+        const nlohmann::json document = io::readJsonDocument(
+            std::filesystem::path(path.toStdString()), pipeline::kProjectDocument);
         model_->load(document, path.toStdString());
     } catch (const std::exception& error) {
         // fm::Error already names the file and the field; anything else gets the file.
@@ -579,8 +581,8 @@ bool MainWindow::offerRecovery() {
         QString original;
         QString savedAt;
         try {
-            const nlohmann::json document =
-                io::readJsonDocument(std::filesystem::path(path.toStdString()), pipeline::kProjectDocument);
+            const nlohmann::json document = io::readJsonDocument(
+                std::filesystem::path(path.toStdString()), pipeline::kProjectDocument);
             original = QString::fromStdString(document.value("recoveryOf", ""));
             savedAt = QString::fromStdString(document.value("savedAt", ""));
         } catch (const std::exception& error) {
@@ -614,8 +616,8 @@ bool MainWindow::offerRecovery() {
 bool MainWindow::recoverFrom(const QString& recoveryPath) {
     QString original;
     try {
-        const nlohmann::json document =
-            io::readJsonDocument(std::filesystem::path(recoveryPath.toStdString()), pipeline::kProjectDocument);
+        const nlohmann::json document = io::readJsonDocument(
+            std::filesystem::path(recoveryPath.toStdString()), pipeline::kProjectDocument);
         model_->load(document, recoveryPath.toStdString());
         original = QString::fromStdString(document.value("recoveryOf", ""));
     } catch (const std::exception& error) {

@@ -30,7 +30,7 @@ class ListEditor : public QWidget {
   public:
     ListEditor(bool numbers, QWidget* parent) : QWidget(parent), numbers_(numbers) {
         list_ = new QListWidget(this);
-        list_->setMaximumHeight(110);
+        list_->setMaximumHeight(84);
         list_->setEditTriggers(QAbstractItemView::DoubleClicked |
                                QAbstractItemView::EditKeyPressed |
                                QAbstractItemView::SelectedClicked);
@@ -107,6 +107,17 @@ class ListEditor : public QWidget {
 
     bool numbers_;
     QListWidget* list_;
+};
+
+// Shows 4 as "4" and 0.25 as "0.25" instead of a fixed count of decimals.
+class CompactDoubleSpinBox : public QDoubleSpinBox {
+  public:
+    using QDoubleSpinBox::QDoubleSpinBox;
+
+  protected:
+    [[nodiscard]] QString textFromValue(double value) const override {
+        return locale().toString(value, 'g', QLocale::FloatingPointShortest);
+    }
 };
 
 double boundFor(double value, double fallback) {
@@ -322,8 +333,8 @@ PropertiesPanel::Field PropertiesPanel::makeField(const SettingSpec& spec) {
             break;
         }
         case SettingType::Number: {
-            auto* spin = new QDoubleSpinBox;
-            spin->setDecimals(6);
+            auto* spin = new CompactDoubleSpinBox;
+            spin->setDecimals(9);
             spin->setRange(boundFor(spec.minimum, 1e12), boundFor(spec.maximum, 1e12));
             spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
             spin->setKeyboardTracking(false);

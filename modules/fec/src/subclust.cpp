@@ -57,7 +57,8 @@ FACEMAP_HOT void groupPotentials(const double* columns, int groups, int stride,
     // Groups are sorted by their first coordinate. Once it alone puts the kernel below
     // e^-708 (where expNonPositive4 returns exactly 0), so it does for every later group:
     // stopping there changes no bit of any sum.
-    const bool firstExact = geometry.inverseRadius[0] == 0.0;
+    // (With no dimension at all every point coincides: there is a single group.)
+    const bool firstExact = geometry.dims == 0 || geometry.inverseRadius[0] == 0.0;
     const double reach = firstExact ? 0.0 : 13.31 / geometry.inverseRadius[0];
     const double* first = columns;
     for (int u = 0; u < groups; ++u) {

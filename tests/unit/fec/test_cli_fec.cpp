@@ -137,6 +137,22 @@ TEST(CliMap, ParametersFromAFileChangeTheMapping) {
     EXPECT_NE(self.output.find("N_restored 14"), std::string::npos) << self.output;  // 16 - 2
 }
 
+TEST(CliMap, TakesExpressionSetsAndRegionLabelsFromFiles) {
+    const auto set = scratch("candide3-jaw-drop.json");
+    ASSERT_EQ(facemap("extract candide3 -o " + set.string() + " --params 'AUV11*'").exit, 0);
+    const std::string labels =
+        std::string(FACEMAP_RESOURCES) + "/faces/candide3/candide3.regions.json";
+    const CommandResult run = facemap("map - waters --region jaw --source-set " + set.string() +
+                                      " --source-regions " + labels);
+    ASSERT_EQ(run.exit, 0) << run.output;
+    EXPECT_NE(run.output.find("M1 4,"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("AUV11_jaw_drop@1 -> jaw_rotation@"), std::string::npos);
+    const CommandResult unlabelled =
+        facemap("map - waters --region jaw --source-set " + set.string());
+    EXPECT_EQ(unlabelled.exit, 1);
+    EXPECT_NE(unlabelled.output.find("--source-regions"), std::string::npos) << unlabelled.output;
+}
+
 TEST(CliMap, ErrorsSayWhatIsWrong) {
     const CommandResult region = facemap("map candide3 waters --region nose");
     EXPECT_EQ(region.exit, 1);

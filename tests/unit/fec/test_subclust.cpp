@@ -37,6 +37,12 @@ TEST(Subclust, NoPointsGiveNoCentres) {
     EXPECT_EQ(r.centres.rows(), 0);
 }
 
+TEST(Subclust, PointsWithoutCoordinatesAllCoincide) {
+    const auto r = subtractiveClustering(RowMatrix(3, 0), unnormalised(0.5));
+    EXPECT_EQ(r.centreRows, std::vector<int>{0});
+    EXPECT_EQ(r.initialPotentials, Eigen::VectorXd::Constant(3, 3.0));
+}
+
 TEST(Subclust, OnePointIsItsOwnCentre) {
     const auto r = subtractiveClustering(column({4.25}), unnormalised(0.5));
     ASSERT_EQ(r.centreRows, std::vector<int>{0});

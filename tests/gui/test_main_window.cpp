@@ -8,7 +8,9 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QProcess>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -58,6 +60,7 @@ class TestMainWindow : public QObject {
     void openErrorsNameTheFileAndFieldAndKeepTheGraph();
     void editsMarkTheWindowModifiedAndSaveClearsIt();
     void recentFilesAreKept();
+    void unsavedChangesAreNotLostWithoutAsking();
     void autosaveWritesARecoveryFileThatRecovers();
     void runUpdatesBadgesFromTheWorker();
     void failedNodeShowsItsMessage();
@@ -154,6 +157,42 @@ void TestMainWindow::editsMarkTheWindowModifiedAndSaveClearsIt() {
     QVERIFY(window.currentFile().isEmpty());
 }
 
+void TestMainWindow::unsavedChangesAreNotLostWithoutAsking() {
+    MainWindow window(registry_);  // interactive: it asks
+    buildSum(window);
+    const nlohmann::json before = window.graph().toJson();
+    const auto answer = [this](QMessageBox::StandardButton choice, QString* text) {
+        QTimer::singleShot(200, this, [choice, text] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                *text = box->text();
+                box->button(choice)->click();
+            }
+        });
+    };
+    QString question;
+    answer(QMessageBox::Cancel, &question);
+    window.newProject();
+    QVERIFY2(question.contains("unsaved changes"), qPrintable(question));
+    QCOMPARE(window.graph().toJson(), before);  // cancelled: nothing lost
+    QVERIFY(window.isModified());
+    // Closing asks too; cancelling keeps the window.
+    window.show();
+    question.clear();
+    answer(QMessageBox::Cancel, &question);
+    QVERIFY(!window.close());
+    QVERIFY(!question.isEmpty());
+    question.clear();
+    answer(QMessageBox::Discard, &question);
+    window.newProject();
+    QVERIFY(!question.isEmpty());
+    QVERIFY(window.graph().nodeIds().empty());
+    // Nothing to lose: no question.
+    question.clear();
+    window.newProject();
+    QTest::qWait(300);
+    QVERIFY(question.isEmpty());
+}
+
 void TestMainWindow::recentFilesAreKept() {
     QSettings().remove("recentFiles");
     {
@@ -194,12 +233,27 @@ void TestMainWindow::autosaveWritesARecoveryFileThatRecovers() {
         QVERIFY(QFile::copy(window.recoveryFile(), recovery));
     }
     // The window's own file is removed when it closes normally; the orphan stays.
+    // The next start offers it; the user answers Recover.
     MainWindow next(registry_);
-    next.setInteractive(false);
     QVERIFY(!QFile::exists(next.recoveryFile()));
     QVERIFY2(MainWindow::orphanedRecoveryFiles().contains(recovery),
              qPrintable(MainWindow::orphanedRecoveryFiles().join(", ")));
-    QVERIFY(next.recoverFrom(recovery));
+    QString question;
+    QTimer::singleShot(300, this, [&] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (box == nullptr) {
+            return;
+        }
+        question = box->text();
+        for (QAbstractButton* button : box->buttons()) {
+            if (button->text() == "&Recover") {
+                button->click();
+            }
+        }
+    });
+    QVERIFY(next.offerRecovery());
+    QVERIFY2(question.contains("crash.fmproj"), qPrintable(question));
+    next.setInteractive(false);
     QCOMPARE(next.graph().toJson(), unsaved);
     QVERIFY(next.isModified());
     QCOMPARE(next.currentFile(), path("crash.fmproj"));

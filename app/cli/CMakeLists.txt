@@ -7,6 +7,11 @@ target_sources(facemap PRIVATE cmd_cluster.cpp cmd_map.cpp)
 target_link_libraries(facemap PRIVATE FaceMap::fec_io)
 # PSO training: facemap train, facemap experiment.
 target_sources(facemap PRIVATE cmd_train.cpp training_support.cpp)
+target_sources(facemap PRIVATE cmd_experiment.cpp)
+if(TARGET FaceMap::report)  # PNG charts of the experiments: GUI builds only
+  target_link_libraries(facemap PRIVATE FaceMap::report)
+  target_compile_definitions(facemap PRIVATE FACEMAP_HAVE_REPORT)
+endif()
 target_link_libraries(facemap PRIVATE FaceMap::training)
 # `facemap render` needs VTK, so it exists only in GUI builds.
 if(TARGET FaceMap::render)

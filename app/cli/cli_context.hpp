@@ -35,6 +35,7 @@ void addRunCommand(CLI::App& app, CliContext& context);
 void addClusterCommand(CLI::App& app, CliContext& context);
 void addMapCommand(CLI::App& app, CliContext& context);
 void addTrainCommand(CLI::App& app, CliContext& context);
+void addExperimentCommand(CLI::App& app, CliContext& context);
 void addRenderCommand(CLI::App& app, CliContext& context);  // GUI builds: FACEMAP_HAVE_RENDER
 
 }  // namespace fm::cli

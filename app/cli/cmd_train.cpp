@@ -100,14 +100,15 @@ void train(CliContext& context, const RunDirectory& run, const std::string& sour
                   << "; continue with: facemap train --resume " << run.root.string() << "\n";
         throw Cancelled{};
     }
-    writeFinalFiles(run, state, problem, mapping, reason);
+    writeFinalFiles(run, pair, state, problem, mapping, mappingOptions, reason);
     const training::Swarm& best = state.swarms[static_cast<std::size_t>(state.bestSwarm())];
     std::cout << "stopped: " << training::toString(reason) << " after " << state.iteration
               << " iterations (" << state.history.back().mappingRunsTotal
               << " mapping runs); best fitness " << training::formatExact(best.bestFitness)
               << ", median " << training::formatExact(state.history.back().median) << "\n"
-              << "wrote " << run.best().string() << ", " << run.table().string() << ", "
-              << run.history().string() << ", " << run.checkpoint().string() << "\n";
+              << "wrote " << run.best().string() << ", " << run.table().string() << " (.csv), "
+              << run.result().string() << ", " << run.history().string() << ", "
+              << run.checkpoint().string() << "\n";
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     fm::cli::addClusterCommand(app, context);
     fm::cli::addMapCommand(app, context);
     fm::cli::addTrainCommand(app, context);
+    fm::cli::addExperimentCommand(app, context);
 #ifdef FACEMAP_HAVE_RENDER
     fm::cli::addRenderCommand(app, context);
 #endif

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "facemap/core/error.hpp"
+#include "facemap/fec/mapping_table_io.hpp"
 #include "facemap/io/files.hpp"
 
 namespace fm::cli {
@@ -65,13 +66,8 @@ nlohmann::json problemDescription(const MappingPair& pair, const std::string& re
             {"region", region},
             {"sourceExpressions", pair.sourceSet.size()},
             {"targetExpressions", pair.targetSet.size()},
-            {"mapping",
-             {{"criterion", std::string(fec::toString(options.criterionFor(region)))},
-              {"angleThreshold", options.angleThreshold},
-              {"distanceNormalisation", std::string(fec::toString(options.distanceNormalisation))},
-              {"fitMapFailed", std::string(fec::toString(options.fitMapFailed))},
-              {"sourceNoiseRelative", options.sourceNoise.relative},
-              {"targetNoiseRelative", options.targetNoise.relative}}}};
+            {"criterion", std::string(fec::toString(options.criterionFor(region)))},
+            {"mapping", fec::optionsToJson(options)}};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -148,38 +144,6 @@ bool interruptRequested() {
 
 // ---------------------------------------------------------------------------------------------
 
-nlohmann::json fitnessPartsJson(const fec::FitnessParts& parts) {
-    using training::exactNumber;
-    return {{"fitness", exactNumber(parts.fitness)},
-            {"fitMap", exactNumber(parts.fitMap)},
-            {"fitRestored", exactNumber(parts.fitRestored)},
-            {"fitLost", exactNumber(parts.fitLost)},
-            {"fitLostLowerBound", exactNumber(parts.fitLostLowerBound)},
-            {"meanVertexError", exactNumber(parts.vertexErrorMean)},
-            {"stdVertexError", exactNumber(parts.vertexErrorStd)},
-            {"sourceExpressions", parts.m1},
-            {"uniqueMappings", parts.m2},
-            {"targetExpressions", parts.nEb},
-            {"unique", std::to_string(parts.m2) + " of " + std::to_string(parts.nEb)},
-            {"perfectlyRestored", parts.nRestored},
-            {"failedForward", parts.failedForward},
-            {"failedBackward", parts.failedBackward}};
-}
-
-nlohmann::json namedParameters(std::span<const double> position) {
-    nlohmann::json named;
-    for (int half = 0; half < 2; ++half) {
-        nlohmann::json direction = nlohmann::json::object();
-        for (int d = 0; d < fec::kDirectionDimensions; ++d) {
-            direction[std::string(fec::kDimensionNames[static_cast<std::size_t>(d)])] =
-                training::exactNumber(
-                    position[static_cast<std::size_t>(half * fec::kDirectionDimensions + d)]);
-        }
-        named[half == 0 ? "forward" : "backward"] = direction;
-    }
-    return named;
-}
-
 nlohmann::json trainingResultJson(const training::TrainingState& state,
                                   const nlohmann::json& problem, const fec::RegionProblem& mapping,
                                   training::StopReason reason) {
@@ -222,46 +186,28 @@ nlohmann::json trainingResultJson(const training::TrainingState& state,
         {"bestSwarm", bestSwarm},
         {"bestFitness", exactNumber(best.bestFitness)},
         {"position", position},
-        {"parameters", namedParameters(best.bestPosition)},
-        {"evaluation", fitnessPartsJson(evaluation.parts)},
+        {"parameters",
+         fec::parametersToJson(fec::MappingParameters::fromPosition(best.bestPosition))},
+        {"evaluation", fec::fitnessPartsToJson(evaluation.parts)},
         {"swarms", swarms}};
 }
 
-nlohmann::json regionMappingJson(const fec::RegionProblem& mapping,
-                                 const fec::RegionEvaluation& evaluation) {
-    const fec::FaceRegionSummary& source = mapping.source();
-    const fec::FaceRegionSummary& target = mapping.target();
-    const auto table = [](const fec::DirectionTable& direction, const fec::FaceRegionSummary& from,
-                          const fec::FaceRegionSummary& to) {
-        nlohmann::json rows = nlohmann::json::array();
-        for (std::size_t k = 0; k < direction.target.size(); ++k) {
-            const int chosen = direction.target[k];
-            rows.push_back(
-                {{"from", from.expressionLabels[k]},
-                 {"to", chosen < 0 ? nlohmann::json(nullptr)
-                                   : nlohmann::json(
-                                         to.expressionLabels[static_cast<std::size_t>(chosen)])}});
-        }
-        return rows;
-    };
-    nlohmann::json restored = nlohmann::json::array();
-    for (std::size_t k = 0; k < evaluation.reconstructed.size(); ++k) {
-        const int back = evaluation.reconstructed[k];
-        restored.push_back(
-            {{"source", source.expressionLabels[k]},
-             {"reconstructed",
-              back < 0 ? nlohmann::json(nullptr)
-                       : nlohmann::json(source.expressionLabels[static_cast<std::size_t>(back)])},
-             {"exact", back == static_cast<int>(k)}});
+fec::MappingTable mappingTable(const MappingPair& pair, const std::vector<RegionResult>& regions,
+                               const fec::MappingOptions& options) {
+    fec::MappingTable table;
+    table.sourceFace = pair.source.model->name;
+    table.targetFace = pair.target.model->name;
+    table.sourceParameters = pair.sourceSet.parameterNames;
+    table.targetParameters = pair.targetSet.parameterNames;
+    table.options = options;
+    for (const RegionResult& region : regions) {
+        const fec::MappingParameters parameters =
+            fec::MappingParameters::fromPosition(region.position);
+        table.regions.push_back(fec::describeRegion(*region.problem, parameters,
+                                                    region.problem->evaluate(region.position)));
     }
-    return {{"region", mapping.regionName()},
-            {"source", source.faceName},
-            {"target", target.faceName},
-            {"criterion", std::string(fec::toString(mapping.criterion()))},
-            {"forward", table(evaluation.forward, source, target)},
-            {"backward", table(evaluation.backward, target, source)},
-            {"reflexive", restored},
-            {"evaluation", fitnessPartsJson(evaluation.parts)}};
+    table.combined = fec::combineRegions(table.regions, table.targetParameters);
+    return table;
 }
 
 void writeIterationFiles(const RunDirectory& run, const training::Checkpoint& checkpoint) {
@@ -269,14 +215,17 @@ void writeIterationFiles(const RunDirectory& run, const training::Checkpoint& ch
     io::writeFileAtomically(run.history(), training::historyCsv(checkpoint.state));
 }
 
-void writeFinalFiles(const RunDirectory& run, const training::TrainingState& state,
-                     const nlohmann::json& problem, const fec::RegionProblem& mapping,
+void writeFinalFiles(const RunDirectory& run, const MappingPair& pair,
+                     const training::TrainingState& state, const nlohmann::json& problem,
+                     const fec::RegionProblem& mapping, const fec::MappingOptions& options,
                      training::StopReason reason) {
-    io::writeJsonDocument(run.best(), kTrainingResultDocument,
-                          trainingResultJson(state, problem, mapping, reason));
     const training::Swarm& best = state.swarms[static_cast<std::size_t>(state.bestSwarm())];
-    io::writeJsonDocument(run.table(), kRegionMappingDocument,
-                          regionMappingJson(mapping, mapping.evaluate(best.bestPosition)));
+    fec::saveMappingParameters(run.best(), fec::MappingParameters::fromPosition(best.bestPosition));
+    const fec::MappingTable table = mappingTable(pair, {{&mapping, best.bestPosition}}, options);
+    fec::saveMappingTable(run.table(), table);
+    fec::saveMappingTableCsv(run.tableCsv(), table);
+    io::writeJsonDocument(run.result(), kTrainingResultDocument,
+                          trainingResultJson(state, problem, mapping, reason));
 }
 
 }  // namespace fm::cli

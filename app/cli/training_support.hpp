@@ -10,6 +10,7 @@
 
 #include "cli_context.hpp"
 #include "facemap/core/expression.hpp"
+#include "facemap/fec/mapping_table.hpp"
 #include "facemap/fec/region_problem.hpp"
 #include "facemap/training/checkpoint.hpp"
 #include "facemap/training/pso.hpp"
@@ -72,33 +73,39 @@ struct RunDirectory {
     std::filesystem::path root;
     [[nodiscard]] std::filesystem::path checkpoint() const { return root / "checkpoint.json"; }
     [[nodiscard]] std::filesystem::path history() const { return root / "history.csv"; }
+    // facemap.mapping-parameters: what `facemap map --params` reads.
     [[nodiscard]] std::filesystem::path best() const { return root / "best-parameters.json"; }
+    // facemap.mapping-table (fec's writer), and its CSV export.
     [[nodiscard]] std::filesystem::path table() const { return root / "mapping-table.json"; }
+    [[nodiscard]] std::filesystem::path tableCsv() const { return root / "mapping-table.csv"; }
+    // facemap.training-result: how the run went (stop reason, each swarm's best, the parts).
+    [[nodiscard]] std::filesystem::path result() const { return root / "training-result.json"; }
 };
 
 inline const io::DocumentType kTrainingResultDocument{"facemap.training-result", 1};
-inline const io::DocumentType kRegionMappingDocument{"facemap.region-mapping", 1};
 
-// Every fitness part of §6 (thesis Table 6 columns among them).
-[[nodiscard]] nlohmann::json fitnessPartsJson(const fec::FitnessParts& parts);
-// The 32 values by name: {"forward": {"w_left": .., ..}, "backward": {..}}.
-[[nodiscard]] nlohmann::json namedParameters(std::span<const double> position);
-
-// best-parameters.json: the best swarm's best position, its full evaluation, each swarm's
+// training-result.json: the best swarm's best position, its full evaluation, each swarm's
 // best, the options and why the run stopped.
 [[nodiscard]] nlohmann::json trainingResultJson(const training::TrainingState& state,
                                                 const nlohmann::json& problem,
                                                 const fec::RegionProblem& mapping,
                                                 training::StopReason reason);
-// mapping-table.json: the best position's forward and backward tables by expression label.
-[[nodiscard]] nlohmann::json regionMappingJson(const fec::RegionProblem& mapping,
-                                               const fec::RegionEvaluation& evaluation);
+// The mapping table of one or more regions, each mapped with its own parameters, and the
+// whole-face table that combines them (fec's MappingTable).
+struct RegionResult {
+    const fec::RegionProblem* problem = nullptr;
+    std::vector<double> position;  // 32 values
+};
+[[nodiscard]] fec::MappingTable mappingTable(const MappingPair& pair,
+                                             const std::vector<RegionResult>& regions,
+                                             const fec::MappingOptions& options);
 
 // Checkpoint and CSV, written after every iteration.
 void writeIterationFiles(const RunDirectory& run, const training::Checkpoint& checkpoint);
-// Best parameters and mapping table, written when a run stops.
-void writeFinalFiles(const RunDirectory& run, const training::TrainingState& state,
-                     const nlohmann::json& problem, const fec::RegionProblem& mapping,
+// Best parameters, mapping table and training result, written when a run stops.
+void writeFinalFiles(const RunDirectory& run, const MappingPair& pair,
+                     const training::TrainingState& state, const nlohmann::json& problem,
+                     const fec::RegionProblem& mapping, const fec::MappingOptions& options,
                      training::StopReason reason);
 
 }  // namespace fm::cli

@@ -156,8 +156,17 @@ void drawPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& panel) {
     }
     if (anyData || !panel.references.empty()) {
         // A little air above and below the data, as a person would draw it.
-        if (!panel.logY) {
+        if (panel.logY) {
+            const QCPRange range = yAxis->range();
+            yAxis->setRange(range.lower / 1.25, range.upper * 1.25);
+        } else {
             yAxis->scaleRange(1.08, yAxis->range().center());
+        }
+        const bool points =
+            std::any_of(panel.series.begin(), panel.series.end(),
+                        [](const Series& s) { return s.style == SeriesStyle::Points; });
+        if (points && !panel.logX) {
+            xAxis->scaleRange(1.08, xAxis->range().center());  // whole dots at the edges
         }
     }
     if (!panel.bars.empty() && !panel.logY && !panel.yMin) {

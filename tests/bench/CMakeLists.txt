@@ -8,3 +8,14 @@ foreach(plugin candide3 waters)
     add_dependencies(bench_fec ${plugin})
   endif()
 endforeach()
+
+# Mapping runs per second during PSO training, 1 and 2 threads (issue 4).
+add_executable(bench_training bench_training.cpp)
+target_link_libraries(bench_training PRIVATE FaceMap::training FaceMap::plugin
+                      benchmark::benchmark facemap_warnings)
+set_target_properties(bench_training PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+foreach(plugin candide3 waters)
+  if(TARGET ${plugin})
+    add_dependencies(bench_training ${plugin})
+  endif()
+endforeach()

@@ -15,7 +15,13 @@
 
 namespace fm::cli {
 
-std::string recordedFaceArgument(const std::string& argument) {
+std::string recordedFaceArgument(const PluginManager& plugins, const std::string& argument) {
+    // Shipped names win over files of the same name, as in PluginManager::loadFace.
+    for (const ShippedFace& shipped : plugins.shippedFaces()) {
+        if (shipped.name == argument) {
+            return argument;
+        }
+    }
     std::error_code error;
     if (std::filesystem::exists(argument, error)) {
         return std::filesystem::absolute(argument).lexically_normal().string();
@@ -26,8 +32,8 @@ std::string recordedFaceArgument(const std::string& argument) {
 MappingPair loadMappingPair(CliContext& context, const std::string& source,
                             const std::string& target) {
     MappingPair pair;
-    pair.sourceArgument = recordedFaceArgument(source);
-    pair.targetArgument = recordedFaceArgument(target);
+    pair.sourceArgument = recordedFaceArgument(context.plugins(), source);
+    pair.targetArgument = recordedFaceArgument(context.plugins(), target);
     pair.source = context.plugins().loadFace(pair.sourceArgument);
     pair.target = context.plugins().loadFace(pair.targetArgument);
     pair.sourceSet = extractExpressions(*pair.source.model, {});

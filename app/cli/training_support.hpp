@@ -27,9 +27,11 @@ struct MappingPair {
     ExpressionSet targetSet;
 };
 
-// A face argument as it should be recorded: shipped names stay names, files become absolute
-// so that a run can be resumed from another working directory.
-[[nodiscard]] std::string recordedFaceArgument(const std::string& argument);
+// A face argument as it should be recorded: shipped names stay names (even where a file of
+// that name exists, as PluginManager::loadFace decides), files become absolute so that a run
+// can be resumed from another working directory.
+[[nodiscard]] std::string recordedFaceArgument(const PluginManager& plugins,
+                                               const std::string& argument);
 
 [[nodiscard]] MappingPair loadMappingPair(CliContext& context, const std::string& source,
                                           const std::string& target);

@@ -49,7 +49,11 @@ kill-resume)
   ;;
 threads)
   "$facemap" train "${run[@]}" --iterations 8 --threads 1 -o "$work/one" >/dev/null 2>&1
-  "$facemap" train "${run[@]}" --iterations 8 --threads 2 -o "$work/two" >/dev/null 2>&1
+  # From a folder holding entries named like the shipped faces: the names still mean the
+  # shipped faces (and are recorded as names), as for every other command.
+  mkdir -p "$work/cwd/waters" && touch "$work/cwd/candide3"
+  (cd "$work/cwd" && "$facemap" train "${run[@]}" --iterations 8 --threads 2 -o "$work/two" \
+    >/dev/null 2>&1) || fail "training beside files named like the shipped faces"
   same "$work/one" "$work/two"
   # The best parameters are a document `facemap map --params` reads.
   grep -q '"format": "facemap.mapping-parameters"' "$work/one/best-parameters.json" ||

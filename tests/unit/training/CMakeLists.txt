@@ -11,7 +11,7 @@ foreach(plugin candide3 waters)
 endforeach()
 
 # `facemap train` end to end: SIGKILL and resume, thread counts, continuing a finished run.
-foreach(mode kill-resume threads continue)
+foreach(mode kill-resume threads continue interrupt)
   add_test(NAME cli_train_${mode}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_kill_resume.sh $<TARGET_FILE:facemap>
             ${CMAKE_CURRENT_BINARY_DIR}/cli-train-${mode} ${mode})

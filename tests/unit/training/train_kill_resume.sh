@@ -4,6 +4,8 @@
 #                uninterrupted run (CSV, best parameters, mapping table, checkpoint).
 #   threads:     --threads 1 and --threads 2 write the same bytes.
 #   continue:    a finished run continued with more iterations equals the longer run.
+#   interrupt:   SIGTERM (as Ctrl-C) stops after the current iteration with exit code 1 and a
+#                hint; resuming ends as the uninterrupted run.
 # Usage: train_kill_resume.sh FACEMAP WORK_DIR MODE
 set -euo pipefail
 facemap=$1
@@ -77,6 +79,26 @@ continue)
   if "$facemap" train --resume "$work/short" --iterations 3 >/dev/null 2>&1; then
     fail "a resume with fewer iterations than done was accepted"
   fi
+  ;;
+interrupt)
+  "$facemap" train "${run[@]}" --iterations 40 -o "$work/full" >/dev/null 2>&1
+  "$facemap" train "${run[@]}" --iterations 40 --threads 1 -o "$work/stopped" \
+    >/dev/null 2>"$work/stopped.log" &
+  pid=$!
+  until grep -q 'iteration \([3-9]\|[1-9][0-9]\)/40' "$work/stopped.log" 2>/dev/null; do
+    kill -0 "$pid" 2>/dev/null || fail "training ended before it could be stopped"
+    sleep 0.01
+  done
+  kill -TERM "$pid"
+  code=0
+  wait "$pid" || code=$?
+  [ "$code" = 1 ] || fail "a stopped training exited with $code, expected 1"
+  grep -q "continue with: facemap train --resume" "$work/stopped.log" || fail "no resume hint"
+  at=$(iteration_of "$work/stopped")
+  [ "$at" -lt 40 ] || fail "the run was not stopped part-way"
+  echo "stopped at iteration $at of 40"
+  "$facemap" train --resume "$work/stopped" >/dev/null 2>&1
+  same "$work/full" "$work/stopped"
   ;;
 *)
   fail "unknown mode $mode"

@@ -402,14 +402,21 @@ void FaceScene::setBackground(Colour colour) {
 }
 
 void FaceScene::resetCamera(double aspect, double margin) {
+    frame(bounds(), aspect, margin);
+}
+
+Eigen::AlignedBox3d FaceScene::bounds() const {
+    return impl_->bounds();
+}
+
+void FaceScene::frame(const Eigen::AlignedBox3d& box, double aspect, double margin) {
     Impl& d = *impl_;
     vtkCamera* camera = d.renderer->GetActiveCamera();
     camera->ParallelProjectionOff();
     camera->SetViewAngle(30.0);
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5);
-    if (d.count() > 0) {
-        const Eigen::AlignedBox3d box = d.bounds();
+    if (!box.isEmpty()) {
         centre = box.center();
         half = 0.5 * box.sizes();
     }

@@ -327,7 +327,8 @@ Image OffscreenRenderer::renderFront(FaceScene& scene, int width, int height) {
 }
 
 Image OffscreenRenderer::renderGrid(const std::vector<FaceScene*>& scenes, int columns,
-                                    int cellWidth, int cellHeight, Colour background) {
+                                    int cellWidth, int cellHeight, Colour background,
+                                    bool commonFraming) {
     if (scenes.empty()) {
         throw Error("offscreen rendering: a grid needs at least one scene");
     }
@@ -337,6 +338,10 @@ Image OffscreenRenderer::renderGrid(const std::vector<FaceScene*>& scenes, int c
     columns = std::min(columns, static_cast<int>(scenes.size()));
     const int rows = (static_cast<int>(scenes.size()) + columns - 1) / columns;
     checkSize(cellWidth * columns, cellHeight * rows);
+    Eigen::AlignedBox3d all;
+    for (const FaceScene* scene : scenes) {
+        all.extend(scene->bounds());
+    }
     Impl& d = *impl_;
     d.clearRenderers();
     d.backdrop->SetBackground(background[0] / 255.0, background[1] / 255.0, background[2] / 255.0);
@@ -349,7 +354,12 @@ Image OffscreenRenderer::renderGrid(const std::vector<FaceScene*>& scenes, int c
         renderer->SetViewport(
             static_cast<double>(column) / columns, 1.0 - static_cast<double>(row + 1) / rows,
             static_cast<double>(column + 1) / columns, 1.0 - static_cast<double>(row) / rows);
-        scenes[i]->resetCamera(static_cast<double>(cellWidth) / cellHeight);
+        const double aspect = static_cast<double>(cellWidth) / cellHeight;
+        if (commonFraming) {
+            scenes[i]->frame(all, aspect);
+        } else {
+            scenes[i]->resetCamera(aspect);
+        }
         d.window->AddRenderer(renderer);
     }
     Image image;

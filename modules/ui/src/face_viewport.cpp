@@ -284,7 +284,8 @@ void FaceViewport::setVertexColours(const std::vector<render::Colour>& colours) 
 }
 
 void FaceViewport::setHighlightedVertices(const std::vector<int>& vertices) {
-    impl_->scene.setHighlightedVertices(vertices);
+    // Point sizes are device pixels: keep the dots the same size on a high-density screen.
+    impl_->scene.setHighlightedVertices(vertices, {255, 40, 40}, 9.0 * devicePixelRatioF());
     requestRender();
 }
 

@@ -339,6 +339,34 @@ TEST_F(Offscreen, GridPutsEachSceneInItsCellWithACaption) {
     EXPECT_EQ(otherCellPixels, 0);
 }
 
+// Rows of column x that have the colour.
+int rowsWith(const fm::render::Image& image, int x, Colour colour) {
+    int rows = 0;
+    for (int y = 0; y < image.height; ++y) {
+        rows += image.pixel(x, y) == colour ? 1 : 0;
+    }
+    return rows;
+}
+
+TEST_F(Offscreen, GridFramesEachSceneAloneOrAllAlike) {
+    fm::render::FaceScene large;
+    fm::render::FaceScene small;
+    const fm::Mesh grid = makeGrid(2);
+    fm::Positions half = grid.vertices * 0.5;
+    large.setMesh(grid);
+    small.setMesh(half, grid.triangles);
+    for (fm::render::FaceScene* scene : {&large, &small}) {
+        scene->setVertexColours(std::vector<Colour>(grid.vertices.rows(), kMeshColour));
+        scene->setSurfaceStyle(unlit());
+        scene->setBackground(kBackground);
+    }
+    const fm::render::Image alone = renderer->renderGrid({&large, &small}, 2, 100, 100);
+    EXPECT_NEAR(rowsWith(alone, 50, kMeshColour), rowsWith(alone, 150, kMeshColour), 1);
+    const fm::render::Image alike =
+        renderer->renderGrid({&large, &small}, 2, 100, 100, kBackground, true);
+    EXPECT_NEAR(2 * rowsWith(alike, 150, kMeshColour), rowsWith(alike, 50, kMeshColour), 2);
+}
+
 TEST_F(Offscreen, RefusesBadSizes) {
     fm::render::FaceScene scene;
     scene.setMesh(makeGrid(1));

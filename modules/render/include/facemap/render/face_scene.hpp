@@ -8,6 +8,7 @@
 // so a patch that still faces away from the camera is lit like its front.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <string>
@@ -76,6 +77,10 @@ class FaceScene {
     // bounding box fills the view for a viewport of width/height `aspect` with `margin`
     // (fraction of the half-size) around it.
     void resetCamera(double aspect, double margin = 0.08);
+    // The same front view fitted to `box` instead (several scenes framed alike).
+    void frame(const Eigen::AlignedBox3d& box, double aspect, double margin = 0.08);
+    // Of the current positions; empty for an empty mesh.
+    [[nodiscard]] Eigen::AlignedBox3d bounds() const;
     // Uses the aspect of the renderer's viewport when it is in a window, else 1.
     void resetCamera();
 

@@ -27,9 +27,12 @@ class OffscreenRenderer {
 
     // Several scenes in one image, row by row, each in its own cell of cellWidth x cellHeight
     // with a front view and its caption; empty cells of the last row get `background`.
+    // Each scene is fitted to its own bounds (different faces side by side), or with
+    // `commonFraming` all to the union of their bounds (one face in several poses, same scale).
     [[nodiscard]] Image renderGrid(const std::vector<FaceScene*>& scenes, int columns,
                                    int cellWidth, int cellHeight,
-                                   Colour background = kBackgroundColour);
+                                   Colour background = kBackgroundColour,
+                                   bool commonFraming = false);
 
     // "Mesa llvmpipe (LLVM 15.0.6, 256 bits)", for logs and reports.
     [[nodiscard]] std::string rendererName() const;

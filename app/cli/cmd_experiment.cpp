@@ -4,9 +4,12 @@
 // (default CANDIDE-3 -> Waters): CSV, a Markdown summary with the thesis's columns, and PNG
 // charts (GUI builds, through FaceMap::report).
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -58,7 +61,12 @@ struct SwarmRun {
 class Experiment {
   public:
     Experiment(CliContext& context, ExperimentSettings settings)
-        : context_(context), settings_(std::move(settings)), start_(Clock::now()) {
+        : context_(context),
+          settings_(std::move(settings)),
+          start_(Clock::now()),
+          startCpu_(processCpuSeconds()) {
+        double load[1] = {0.0};
+        startLoad_ = getloadavg(load, 1) == 1 ? load[0] : -1.0;
         std::filesystem::create_directories(settings_.output);
     }
 
@@ -164,6 +172,7 @@ class Experiment {
     // Writes NAME.md with the run time and file list, and says what was written.
     void finish(const std::string& title) {
         const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+        const double cpu = processCpuSeconds() - startCpu_;
         std::ostringstream header;
         header << "# " << title << "\n\n"
                << "Budget: " << (quick() ? "quick (`--quick`, for tests)" : "full") << ". Seed "
@@ -172,6 +181,11 @@ class Experiment {
         if (mappingRuns_ > 0 && seconds > 0.0) {
             header << " (" << std::setprecision(0) << static_cast<double>(mappingRuns_) / seconds
                    << " per second)";
+        }
+        // CPU time says what the work costs even when other processes share the cores.
+        header << "; " << std::setprecision(1) << cpu << " s of CPU time";
+        if (startLoad_ >= 0.0) {
+            header << " (load average " << startLoad_ << " when it started)";
         }
         header << ".\n\n";
         std::string text = header.str() + markdown_.str();
@@ -187,6 +201,15 @@ class Experiment {
     }
 
   private:
+    static double processCpuSeconds() {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        const auto seconds = [](const timeval& t) {
+            return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6;
+        };
+        return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    }
+
     std::string threadsLabel() const {
         return settings_.threads > 0
                    ? std::to_string(settings_.threads) + " thread(s)"
@@ -197,6 +220,8 @@ class Experiment {
     CliContext& context_;
     ExperimentSettings settings_;
     Clock::time_point start_;
+    double startCpu_ = 0.0;
+    double startLoad_ = -1.0;
     std::optional<MappingPair> pair_;
     std::map<std::string, fec::RegionProblem> problems_;
     std::ostringstream markdown_;

@@ -30,6 +30,9 @@
 #ifdef FACEMAP_HAVE_REPORT
 #include "facemap/report/plots.hpp"
 #endif
+#ifdef FACEMAP_HAVE_RENDER
+#include "facemap/render/offscreen.hpp"
+#endif
 
 namespace fm::cli {
 
@@ -158,6 +161,12 @@ class Experiment {
         markdown_ << "![" << figure.title << "](" << name << ")\n\n";
     }
 #endif
+    // A picture written by other means (a render), listed and shown in the Markdown.
+    void image(const std::string& name, const std::string& title) {
+        written_.push_back(name);
+        markdown_ << "![" << title << "](" << name << ")\n\n";
+    }
+
     void noPlotsNote() {
 #ifndef FACEMAP_HAVE_REPORT
         markdown_ << "_Charts are drawn only by GUI builds (FACEMAP_BUILD_GUI=ON); this build "
@@ -661,6 +670,77 @@ void experimentFig26(Experiment& experiment) {
     experiment.finish("Figs. 26-29: particle distance and speed of the original PSO");
 }
 
+#ifdef FACEMAP_HAVE_RENDER
+// Thesis Figs. 33-34 and Appendix 2: the best swarm's mappings of a region as source | target
+// pairs, the pairs that the backward mapping restores exactly first, one per source parameter,
+// each at its strongest intensity.
+void renderRegionPairs(Experiment& experiment, const fec::RegionProblem& problem,
+                       const fec::RegionMapping& mapping, const std::vector<double>& position,
+                       const std::string& file, std::size_t maxPairs) {
+    const MappingPair& faces = experiment.faces();
+    const fec::RegionEvaluation evaluation = problem.evaluate(position);
+    struct Candidate {
+        std::size_t entry;
+        bool restored;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t k = 0; k < mapping.forward.size(); ++k) {
+        const fec::MappingPair& pair = mapping.forward[k];
+        if (!pair.target) {
+            continue;
+        }
+        // The strongest intensity of this source parameter that mapped.
+        bool stronger = false;
+        for (std::size_t j = 0; j < mapping.forward.size(); ++j) {
+            const fec::MappingPair& other = mapping.forward[j];
+            stronger =
+                stronger || (other.target && other.source.parameter == pair.source.parameter &&
+                             std::abs(other.source.intensity) > std::abs(pair.source.intensity));
+        }
+        if (!stronger) {
+            candidates.push_back({k, evaluation.reconstructed[k] == static_cast<int>(k)});
+        }
+    }
+    std::stable_sort(
+        candidates.begin(), candidates.end(),
+        [](const Candidate& a, const Candidate& b) { return a.restored && !b.restored; });
+    if (candidates.size() > maxPairs) {
+        candidates.resize(maxPairs);
+    }
+    if (candidates.empty()) {
+        experiment.markdown() << "_No successful mapping to show for " << mapping.region
+                              << "._\n\n";
+        return;
+    }
+    std::vector<std::unique_ptr<render::FaceScene>> scenes;
+    const auto scene = [&](const LoadedFace& face, const ExpressionSet& set,
+                           const fec::ExpressionRef& expression, bool restored) {
+        auto result = std::make_unique<render::FaceScene>();
+        result->setMesh(face.model->neutral);
+        result->setPositions(
+            set.expressions[static_cast<std::size_t>(expression.expression)].positions);
+        if (face.regions) {
+            result->setRegionColours(*face.regions);
+        }
+        result->setCaption(
+            face.model->name + "  " + expression.label + (restored ? "  (restored)" : ""), 14);
+        scenes.push_back(std::move(result));
+    };
+    for (const Candidate& candidate : candidates) {
+        const fec::MappingPair& pair = mapping.forward[candidate.entry];
+        scene(faces.source, faces.sourceSet, pair.source, candidate.restored);
+        scene(faces.target, faces.targetSet, *pair.target, false);
+    }
+    std::vector<render::FaceScene*> pointers;
+    for (const auto& s : scenes) {
+        pointers.push_back(s.get());
+    }
+    render::OffscreenRenderer renderer;
+    render::writePng(renderer.renderGrid(pointers, 2, 420, 420), experiment.file(file));
+    experiment.image(file, mapping.region + ": source | target");
+}
+#endif
+
 // --------------------------------------------------------------------------------------------
 // table6 (and Fig. 32): constrained PSO on every region.
 
@@ -764,6 +844,12 @@ void experimentTable6(Experiment& experiment) {
         figure.panels.push_back(panel);
     }
     experiment.plot("fig32.png", figure);
+#endif
+#ifdef FACEMAP_HAVE_RENDER
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+        renderRegionPairs(experiment, *results[r].problem, table.regions[r], results[r].position,
+                          "table6-" + regions[r] + ".png", quick ? 2 : 4);
+    }
 #endif
     experiment.noPlotsNote();
     experiment.finish("Table 6: mapping results for all regions");

@@ -62,6 +62,9 @@ table6)
   done
   grep -q '"format": "facemap.mapping-table"' "$work/table6-mapping-table.json" || fail "table format"
   png fig32.png
+  for region in mouth jaw left_eyebrow right_eyebrow; do
+    png "table6-$region.png"  # source | target pairs, rendered offscreen
+  done
   ;;
 *)
   fail "unknown experiment $name"

@@ -17,9 +17,6 @@ foreach(mode kill-resume threads continue interrupt)
             ${CMAKE_CURRENT_BINARY_DIR}/cli-train-${mode} ${mode})
   set_tests_properties(cli_train_${mode} PROPERTIES LABELS "cli" TIMEOUT 300)
 endforeach()
-# Failed in a full build at the end of session 1 and could not be checked before the stop;
-# shown by ctest as "Disabled" until they are fixed (issue 4).
-set_tests_properties(cli_train_kill-resume cli_train_threads PROPERTIES DISABLED TRUE)
 
 # `facemap experiment NAME --quick`: files, columns and (GUI builds) charts.
 if(TARGET FaceMap::report)

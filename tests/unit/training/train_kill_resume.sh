@@ -13,7 +13,7 @@ work=$2
 mode=$3
 rm -rf "$work"
 mkdir -p "$work"
-run=(candide3 waters --region mouth --particles 6 --swarms 3 --seed 7)
+run=(candide3 waters --region mouth --particles 12 --swarms 3 --seed 7)
 outputs=(history.csv best-parameters.json mapping-table.json mapping-table.csv training-result.json
   checkpoint.json)
 

@@ -8,6 +8,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+# Rebuilds after a branch switch or in a second build folder reuse earlier compiles.
+find_program(FACEMAP_CCACHE ccache)
+if(FACEMAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${FACEMAP_CCACHE})
+endif()
+
 # Build-tree layout mirrors the installed one, so the executables find plugins and
 # resources relative to themselves: bin/, lib/facemap/plugins/, share/facemap/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  cmake ninja-build g++ pkg-config git ca-certificates
+  cmake ninja-build g++ pkg-config git ca-certificates ccache
   # libraries (one per job, see DESIGN.md)
   libeigen3-dev libopenmesh-dev libassimp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   # Qt 6 (widgets, OpenGL widget for the VTK bridge, print support for QCustomPlot, serial port)

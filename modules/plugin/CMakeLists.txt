@@ -3,7 +3,8 @@ facemap_library(facemap_plugin
   SOURCES src/plugin_manager.cpp
           include/facemap/plugin/face_model_plugin.hpp
           include/facemap/plugin/plugin_manager.hpp
-  PUBLIC FaceMap::core FaceMap::io Qt6::Core)
+          include/facemap/plugin/robot_driver_plugin.hpp
+  PUBLIC FaceMap::core FaceMap::io FaceMap::robot Qt6::Core)
 set_target_properties(facemap_plugin PROPERTIES AUTOMOC ON)
 add_library(FaceMap::plugin ALIAS facemap_plugin)
 

@@ -108,7 +108,7 @@ FaceData buildFace(const ExpressionSet& set, const Region& region, const NoiseOp
     const double floor = noise.absoluteFloor > 0.0
                              ? noise.absoluteFloor
                              : noise.floorRelativeToDiagonal * (high - low).norm();
-    const double tau = std::max(noise.relative * largest, floor);
+    const double tau = std::max({noise.relative * largest, floor, set.measurementNoise});
 
     // Active vertices, in a canonical order (neutral position, then id) so that renumbering
     // a face's vertices changes nothing, not even the order of floating-point sums.

@@ -88,6 +88,9 @@ nlohmann::json expressionSetToJson(const ExpressionSet& set) {
     body["face"] = set.faceName;
     body["parameters"] = set.parameterNames;
     body["neutral"] = rowsToJson(set.neutral);
+    if (set.measurementNoise > 0.0) {
+        body["measurementNoise"] = set.measurementNoise;
+    }
     body["expressions"] = nlohmann::json::array();
     for (const Expression& expression : set.expressions) {
         nlohmann::json entry;
@@ -114,6 +117,9 @@ ExpressionSet expressionSetFromJson(const nlohmann::json& body, const std::strin
         set.parameterNames.push_back(names.at(i).string());
     }
     set.neutral = rowsFromJson(root.at("neutral"));
+    if (root.has("measurementNoise")) {
+        set.measurementNoise = root.at("measurementNoise").number();
+    }
     const JsonReader list = root.at("expressions");
     for (std::size_t e = 0; e < list.size(); ++e) {
         const JsonReader entry = list.at(e);

@@ -16,6 +16,7 @@ struct PluginManager::Loaded {
     std::unique_ptr<QPluginLoader> loader;
     PluginInfo info;
     FaceModelPlugin* faceModel = nullptr;
+    RobotDriverPlugin* robotDriver = nullptr;
 };
 
 PluginManager::PluginManager() = default;
@@ -141,6 +142,16 @@ void PluginManager::loadDirectory(const std::filesystem::path& directory) {
                                            FACEMAP_FACE_MODEL_PLUGIN_IID});
             continue;
         }
+        loaded->robotDriver = qobject_cast<RobotDriverPlugin*>(instance);
+        if (loaded->robotDriver == nullptr && pluginInfo.kind == "robot-driver") {
+            refusals_.push_back({file, "plugin '" + pluginInfo.id +
+                                           "' says it is a robot driver but does not implement "
+                                           FACEMAP_ROBOT_DRIVER_PLUGIN_IID});
+            continue;
+        }
+        if (info.contains("regions")) {
+            loaded->info.regions = resources / toStd(info.value("regions").toString());
+        }
         for (const QJsonValue& value : info.value("faces").toArray()) {
             const QJsonObject face = value.toObject();
             ShippedFace shipped;
@@ -164,6 +175,25 @@ const FaceModelPlugin* PluginManager::faceModelPlugin(const std::string& id) con
         }
     }
     return nullptr;
+}
+
+const RobotDriverPlugin* PluginManager::robotDriverPlugin(const std::string& id) const {
+    for (const auto& loaded : loaded_) {
+        if (loaded->info.id == id) {
+            return loaded->robotDriver;
+        }
+    }
+    return nullptr;
+}
+
+std::vector<PluginInfo> PluginManager::robotDrivers() const {
+    std::vector<PluginInfo> drivers;
+    for (const auto& loaded : loaded_) {
+        if (loaded->robotDriver != nullptr) {
+            drivers.push_back(loaded->info);
+        }
+    }
+    return drivers;
 }
 
 LoadedFace PluginManager::loadFace(const std::string& nameOrPath,

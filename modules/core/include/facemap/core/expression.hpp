@@ -25,6 +25,9 @@ struct ExpressionSet {
     std::vector<std::string> parameterNames;
     Positions neutral;
     std::vector<Expression> expressions;
+    // For a measured set (a robot's): the displacement its measurement noise can fake; the
+    // mapping engine's noise threshold never goes below it (ALGORITHM.md §1). 0 if computed.
+    double measurementNoise = 0.0;
 
     [[nodiscard]] int vertexCount() const { return static_cast<int>(neutral.rows()); }
     [[nodiscard]] int size() const { return static_cast<int>(expressions.size()); }

@@ -13,6 +13,7 @@
 #include "facemap/core/face_model.hpp"
 #include "facemap/core/region.hpp"
 #include "facemap/plugin/face_model_plugin.hpp"
+#include "facemap/plugin/robot_driver_plugin.hpp"
 
 class QPluginLoader;
 
@@ -27,6 +28,7 @@ struct PluginInfo {
     int apiVersion = 0;
     std::string kind;  // "face-model", "robot-driver"
     std::filesystem::path file;
+    std::filesystem::path regions;  // robot drivers: their shipped labels (absolute), or empty
 };
 
 struct ShippedFace {
@@ -69,6 +71,10 @@ public:
     [[nodiscard]] const std::vector<PluginRefusal>& refusals() const { return refusals_; }
     [[nodiscard]] const std::vector<ShippedFace>& shippedFaces() const { return shipped_; }
     [[nodiscard]] const FaceModelPlugin* faceModelPlugin(const std::string& id) const;
+    // Null when no loaded plugin of that id is a robot driver.
+    [[nodiscard]] const RobotDriverPlugin* robotDriverPlugin(const std::string& id) const;
+    // The loaded robot-driver plugins' infos.
+    [[nodiscard]] std::vector<PluginInfo> robotDrivers() const;
 
     // `nameOrPath` is a shipped face name ("candide3") or a file/folder a plugin reads.
     // Throws fm::Error if no plugin reads it (listing the plugins and refusals) or the file is

@@ -31,6 +31,7 @@ struct MapOptions {
     std::string criterion;
     std::string distanceNormalisation;
     std::string fitMapFailed;
+    std::string addedMovement;
     std::vector<double> intensities{0.25, 0.5, 0.75, 1.0};
     std::string output;
     std::string csv;
@@ -275,6 +276,10 @@ void addMapCommand(CLI::App& app, CliContext& context) {
         ->check(CLI::IsMember({"vertex", "region"}));
     command->add_option("--fit-map-failed", o->fitMapFailed, "neutral or skip")
         ->check(CLI::IsMember({"neutral", "skip"}));
+    command
+        ->add_option("--added-movement", o->addedMovement,
+                     "A_added of the angle criterion: target-adds (default) or literal")
+        ->check(CLI::IsMember({"target-adds", "literal"}));
     command->add_option("--intensities", o->intensities, "Extraction intensities")
         ->capture_default_str();
     command->add_option("-o,--output", o->output, "Write the facemap.mapping-table JSON");
@@ -308,6 +313,10 @@ void addMapCommand(CLI::App& app, CliContext& context) {
             if (!o->fitMapFailed.empty()) {
                 options.fitMapFailed =
                     fec::failedMappingCostFromString(o->fitMapFailed, "--fit-map-failed");
+            }
+            if (!o->addedMovement.empty()) {
+                options.addedMovement =
+                    fec::addedMovementFromString(o->addedMovement, "--added-movement");
             }
             fec::MappingTable table;
             table.sourceFace = source.name;

@@ -32,3 +32,12 @@ facemap_cli_test(run_example_candide3_to_arkit52 EXIT 0 OUTPUT "pipeline finishe
        -o ${CMAKE_CURRENT_BINARY_DIR}/run-example-arkit)
 facemap_cli_test(run_unknown_node_kind EXIT 1 OUTPUT "unknown-kind.fmproj (field /nodes/0/kind)"
   ARGS run ${FACEMAP_TEST_DATA}/pipelines/unknown-kind.fmproj)
+
+# facemap map: the literal reading of A_added (README "Two readings of A_added") reaches one
+# more distinct jaw target than the default; an unknown reading is a usage error.
+facemap_cli_test(map_added_movement_literal EXIT 0 OUTPUT "unique mappings: 7 of 20"
+  ARGS map candide3 waters --region jaw --added-movement literal)
+facemap_cli_test(map_added_movement_default EXIT 0 OUTPUT "unique mappings: 6 of 20"
+  ARGS map candide3 waters --region jaw)
+facemap_cli_test(map_added_movement_unknown EXIT 2 OUTPUT "--added-movement"
+  ARGS map candide3 waters --region jaw --added-movement sideways)

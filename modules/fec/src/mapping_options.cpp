@@ -18,6 +18,22 @@ std::string_view toString(FailedMappingCost cost) {
     return cost == FailedMappingCost::Neutral ? "neutral" : "skip";
 }
 
+std::string_view toString(AddedMovement added) {
+    return added == AddedMovement::TargetAdds ? "target-adds" : "literal";
+}
+
+AddedMovement addedMovementFromString(std::string_view text, const std::string& field) {
+    if (text == "target-adds") {
+        return AddedMovement::TargetAdds;
+    }
+    if (text == "literal") {
+        return AddedMovement::LiteralFormula;
+    }
+    throw Error::atField(
+        "mapping options", field,
+        "unknown added movement '" + std::string(text) + "' (target-adds or literal)");
+}
+
 RejectionCriterion rejectionCriterionFromString(std::string_view text, const std::string& field) {
     if (text == "angle") {
         return RejectionCriterion::Angle;

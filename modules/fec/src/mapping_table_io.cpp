@@ -224,6 +224,7 @@ json optionsToJson(const MappingOptions& o) {
             {"otherRegionsCriterion", std::string(toString(o.otherRegionsCriterion))},
             {"angleThreshold", o.angleThreshold},
             {"fitMapFailed", std::string(toString(o.fitMapFailed))},
+            {"addedMovement", std::string(toString(o.addedMovement))},
             {"memberships",
              {{"left", trapezoidToJson(m.left)},
               {"centre", trapezoidToJson(m.centre)},
@@ -276,6 +277,10 @@ MappingOptions optionsFromJson(const io::JsonReader& r) {
     if (r.has("fitMapFailed")) {
         const io::JsonReader f = r.at("fitMapFailed");
         o.fitMapFailed = failedMappingCostFromString(f.string(), f.pointer());
+    }
+    if (r.has("addedMovement")) {
+        const io::JsonReader f = r.at("addedMovement");
+        o.addedMovement = addedMovementFromString(f.string(), f.pointer());
     }
     if (r.has("memberships")) {
         const io::JsonReader m = r.at("memberships");

@@ -542,15 +542,18 @@ double massOf(const double* columnMass, unsigned columns) {
 
 // ERR = WDYNb - WDYNa for one source expression against the listed target expressions: the
 // sum of |ERR| over the direction columns (`direction`) and over the distance columns
-// (`distance`), and the sum of max(0, ERR) over the direction columns (`added`), none divided
-// by C. Entries of the columns both sides move accumulate lane by lane (entry (k, c) in lane
-// c mod 4), in column order; a column only one side moves contributes that side's mass
+// (`distance`), and the sum of max(0, sign * ERR) over the direction columns (`added`; sign
+// +1 for AddedMovement::TargetAdds, -1 for the literal formula), none divided by C. Entries of the
+// columns both sides move accumulate lane by lane (entry (k, c) in lane c mod 4), in column order;
+// a column only one side moves contributes that side's mass
 // (|x - 0| = x), added after the lanes. Runs of consecutive shared columns are one loop.
 FACEMAP_HOT void errorRows(const double* a, const double* massA, unsigned maskA,
                            const double* dynamicB, const double* massesB, const unsigned* masksB,
-                           const int* rows, int count, int stride, int Cp, double* direction,
-                           double* distance, double* added) {
+                           const int* rows, int count, int stride, int Cp, double addedSign,
+                           double* direction, double* distance, double* added) {
     const Double4 half = broadcast4(0.5);
+    const Double4 sign = broadcast4(addedSign);
+    const bool targetAdds = addedSign > 0.0;
     for (int r = 0; r < count; ++r) {
         const int eb = rows[r];
         const double* b = dynamicB + static_cast<std::ptrdiff_t>(eb) * stride;
@@ -568,7 +571,7 @@ FACEMAP_HOT void errorRows(const double* a, const double* massA, unsigned maskA,
                 const Double4 d = load4(b + j) - load4(a + j);
                 const Double4 m = absolute4(d);
                 absoluteDirection += m;
-                positive += (m + d) * half;  // max(0, d), exactly
+                positive += (m + sign * d) * half;  // max(0, sign * d), exactly
             }
             bits &= ~((1u << last) - 1u);
         }
@@ -589,7 +592,7 @@ FACEMAP_HOT void errorRows(const double* a, const double* massA, unsigned maskA,
             const bool fromA = (maskA & (1u << k)) != 0;
             const double mass = fromA ? massA[k] : massB[k];
             (isDirection ? sumDirection : sumDistance) += mass;
-            if (isDirection && !fromA) {
+            if (isDirection && fromA != targetAdds) {
                 sumAdded += mass;
             }
         }
@@ -604,8 +607,9 @@ FACEMAP_HOT void errorRows(const double* a, const double* massA, unsigned maskA,
 // the angle criterion of A_added, for the neutral one of A + M (both not divided by C).
 // `massesB` holds column k of every target expression at k * stride.
 FACEMAP_HOT void lowerBounds(const double* massA, const double* massesB, int Nb, int stride,
-                             bool angle, double* bound) {
+                             bool angle, double addedSign, double* bound) {
     const Double4 half = broadcast4(0.5);
+    const Double4 sign = broadcast4(addedSign);
     for (int eb = 0; eb < Nb; eb += 4) {
         Double4 sum = broadcast4(0.0);
         Double4 added = broadcast4(0.0);
@@ -613,7 +617,7 @@ FACEMAP_HOT void lowerBounds(const double* massA, const double* massesB, int Nb,
             const Double4 d = load4(massesB + k * stride + eb) - massA[k];
             const Double4 m = absolute4(d);
             sum += m;
-            added += (m + d) * half;
+            added += (m + sign * d) * half;
         }
         for (int k = kDirectionFunctions; k < kMovementFunctions; ++k) {
             sum += absolute4(load4(massesB + k * stride + eb) - massA[k]);
@@ -635,6 +639,8 @@ int selectTarget(const DirectionContext& ctx, const DynamicLayout& layout, Direc
     const double neutralBound = buf.massTotalA[static_cast<std::size_t>(ea)] / Cd;
     const bool angle = ctx.data.criterion == RejectionCriterion::Angle;
     const double theta = ctx.data.options.angleThreshold;
+    const double addedSign =
+        ctx.data.options.addedMovement == AddedMovement::TargetAdds ? 1.0 : -1.0;
     const int stride = padded(Nb);
     sizeTo(buf.pointColumns, static_cast<std::size_t>(2 * stride));
     sizeTo(buf.added, static_cast<std::size_t>(Nb));
@@ -652,7 +658,8 @@ int selectTarget(const DirectionContext& ctx, const DynamicLayout& layout, Direc
     const double* massesB = buf.columnMassB.data();
     sizeTo(buf.bound, static_cast<std::size_t>(stride));
     if (explain == nullptr) {
-        lowerBounds(columnMassA, buf.massByColumnB.data(), Nb, stride, angle, buf.bound.data());
+        lowerBounds(columnMassA, buf.massByColumnB.data(), Nb, stride, angle, addedSign,
+                    buf.bound.data());
     }
     // A margin keeps rows whose exact sums could round to the other side of the threshold
     // for the exact computation, so deferring never changes a decision.
@@ -671,7 +678,7 @@ int selectTarget(const DirectionContext& ctx, const DynamicLayout& layout, Direc
         }
     }
     errorRows(rowA, columnMassA, maskA, buf.dynamicB.data(), massesB, buf.maskB.data(),
-              buf.rows.data(), computed, layout.stride, layout.Cp, columnA, columnM,
+              buf.rows.data(), computed, layout.stride, layout.Cp, addedSign, columnA, columnM,
               buf.added.data());
     for (int r = 0; r < computed; ++r) {
         const int eb = buf.rows[static_cast<std::size_t>(r)];
@@ -745,7 +752,7 @@ int selectTarget(const DirectionContext& ctx, const DynamicLayout& layout, Direc
 
     // The clustering sees every row: compute the deferred ones now.
     errorRows(rowA, columnMassA, maskA, buf.dynamicB.data(), massesB, buf.maskB.data(),
-              buf.deferred.data(), deferred, layout.stride, layout.Cp, columnA, columnM,
+              buf.deferred.data(), deferred, layout.stride, layout.Cp, addedSign, columnA, columnM,
               buf.added.data());
     for (int r = 0; r < deferred; ++r) {
         const int eb = buf.deferred[static_cast<std::size_t>(r)];

@@ -69,6 +69,10 @@ fec::MappingOptions optionsFromSettings(const nlohmann::json& settings) {
     options.otherRegionsCriterion = fec::rejectionCriterionFromString(
         settings.at("other_criterion").get<std::string>(), "other_criterion");
     options.angleThreshold = settings.at("angle_threshold").get<double>();
+    if (settings.contains("added_movement")) {  // absent in projects written before it existed
+        options.addedMovement = fec::addedMovementFromString(
+            settings.at("added_movement").get<std::string>(), "added_movement");
+    }
     options.validate();
     return options;
 }
@@ -99,6 +103,10 @@ NodeKind staticAnalysisKind() {
          "theta_A of the angle criterion", 0.0, 10.0},
         {"fit_map_failed", "Failed mappings in fit_map", SettingType::Choice, "neutral",
          {"neutral", "skip"}, "neutral: a failure costs its full movement; skip: the thesis's literal reading"},
+        {"added_movement", "Added movement (angle)", SettingType::Choice, "target-adds",
+         {"target-adds", "literal"},
+         "target-adds: movement the target has and the source not (ALGORITHM.md's words); "
+         "literal: max(0, -ERR) as its formula is printed"},
     };
     kind.compute = [](const NodeContext& context) {
         const auto& sourceSet = context.inputs.at(0)->as<ExpressionSet>();

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <set>
@@ -246,6 +247,48 @@ TEST(Candide3ToWaters, ManualParametersPickTheMatchingMuscles) {
     EXPECT_EQ(targetOf(mouth, m, "AUV11_jaw_drop@0.5").rfind("jaw_rotation", 0), 0u);
     EXPECT_NE(targetOf(mouth, m, "AUV14_lip_corner_depressor@1").find("Angular_Depressor"),
               std::string::npos);
+}
+
+// The two readings of A_added (mapping_options.hpp): per row they are the positive and the
+// negative part of the same direction error, so they add up to the undivided A, and they
+// differ by the difference of the direction masses.
+TEST(Candide3ToWaters, BothReadingsOfAddedMovementSplitTheDirectionError) {
+    const Face& c = candide();
+    const Face& w = waters();
+    const auto position = MappingParameters::manualDefaults().position();
+    fm::fec::MappingOptions literal;
+    literal.addedMovement = fm::fec::AddedMovement::LiteralFormula;
+    for (const char* name : {"jaw", "left_eyebrow"}) {
+        SCOPED_TRACE(name);
+        const RegionProblem spec(c.set, c.region(name), w.set, w.region(name));
+        const RegionProblem formula(c.set, c.region(name), w.set, w.region(name), literal);
+        const auto a = spec.evaluate(position, true);
+        const auto b = formula.evaluate(position, true);
+        const auto& xa = *a.forwardExplanation;
+        const auto& xb = *b.forwardExplanation;
+        ASSERT_EQ(xa.selections.size(), xb.selections.size());
+        const double C = static_cast<double>(xa.centres.rows());
+        int rowsThatDiffer = 0;
+        for (std::size_t e = 0; e < xa.selections.size(); ++e) {
+            const auto& sa = xa.selections[e];
+            const auto& sb = xb.selections[e];
+            ASSERT_EQ(sa.addedMovement.size(), sb.addedMovement.size());
+            for (Eigen::Index r = 0; r < sa.addedMovement.size(); ++r) {
+                // Both see the same EPTS; only the split of A differs.
+                ASSERT_EQ(sa.errorPoints(r, 0), sb.errorPoints(r, 0));
+                const double whole = sa.errorPoints(r, 0) * C;
+                EXPECT_NEAR(sa.addedMovement[r] + sb.addedMovement[r], whole, 1e-9 * (1 + whole));
+                EXPECT_GE(sb.addedMovement[r], 0.0);
+                rowsThatDiffer += std::abs(sa.addedMovement[r] - sb.addedMovement[r]) > 1e-9;
+            }
+        }
+        EXPECT_GT(rowsThatDiffer, 0);
+        // The fast path (which defers rows by a lower bound of A_added) agrees with the
+        // explained one under the literal reading too.
+        fm::fec::Workspace scratch;
+        EXPECT_EQ(formula.fitness(position, scratch), b.parts.fitness);
+        EXPECT_EQ(formula.evaluate(position, scratch).forward.target, b.forward.target);
+    }
 }
 
 }  // namespace

@@ -26,9 +26,18 @@ enum class FailedMappingCost {
     Skip,     // the thesis's literal reading: failed mappings are left out of fit_map
 };
 
+// A_added of the angle criterion (§4 step 4). The spec writes `max(0, -ERR)` with
+// ERR = WDYNb - WDYNa, but calls those entries "movement the target adds" and the angle rule
+// "movement the source does not have"; the default follows the words, the option the formula.
+enum class AddedMovement {
+    TargetAdds,      // sum of max(0, WDYNb - WDYNa): movement the target has and the source not
+    LiteralFormula,  // sum of max(0, WDYNa - WDYNb): the formula as printed
+};
+
 [[nodiscard]] std::string_view toString(RejectionCriterion criterion);
 [[nodiscard]] std::string_view toString(DistanceNormalisation normalisation);
 [[nodiscard]] std::string_view toString(FailedMappingCost cost);
+[[nodiscard]] std::string_view toString(AddedMovement added);
 // Throw fm::Error naming `field` for an unknown name.
 [[nodiscard]] RejectionCriterion rejectionCriterionFromString(std::string_view text,
                                                               const std::string& field);
@@ -36,6 +45,8 @@ enum class FailedMappingCost {
                                                                     const std::string& field);
 [[nodiscard]] FailedMappingCost failedMappingCostFromString(std::string_view text,
                                                             const std::string& field);
+[[nodiscard]] AddedMovement addedMovementFromString(std::string_view text,
+                                                    const std::string& field);
 
 // tau = max(relative * the largest 2D displacement of any labelled vertex of the region in
 // any expression of the face, floor); floor = absoluteFloor when > 0 (a measured face sets its
@@ -56,6 +67,7 @@ struct MappingOptions {
         {"mouth", RejectionCriterion::Neutral}};
     RejectionCriterion otherRegionsCriterion = RejectionCriterion::Angle;
     double angleThreshold = 0.5;  // theta_A of the angle criterion
+    AddedMovement addedMovement = AddedMovement::TargetAdds;
     FailedMappingCost fitMapFailed = FailedMappingCost::Neutral;
     MembershipOptions memberships;
     ClusterShape clustering;  // both stages (static vertices, dynamic error points)

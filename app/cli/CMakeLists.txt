@@ -19,6 +19,11 @@ if(TARGET FaceMap::render)
   target_link_libraries(facemap PRIVATE FaceMap::render)
   target_compile_definitions(facemap PRIVATE FACEMAP_HAVE_RENDER)
 endif()
+if(TARGET FaceMap::review_images)  # facemap report: report.html with renders and charts
+  target_sources(facemap PRIVATE cmd_report.cpp)
+  target_link_libraries(facemap PRIVATE FaceMap::review_images)
+  target_compile_definitions(facemap PRIVATE FACEMAP_HAVE_REVIEW_IMAGES)
+endif()
 install(TARGETS facemap RUNTIME DESTINATION bin)
 # facemap run: the studio's pipeline files, headless.
 target_sources(facemap PRIVATE cmd_run.cpp)

@@ -37,5 +37,6 @@ void addMapCommand(CLI::App& app, CliContext& context);
 void addTrainCommand(CLI::App& app, CliContext& context);
 void addExperimentCommand(CLI::App& app, CliContext& context);
 void addRenderCommand(CLI::App& app, CliContext& context);  // GUI builds: FACEMAP_HAVE_RENDER
+void addReportCommand(CLI::App& app, CliContext& context);  // FACEMAP_HAVE_REVIEW_IMAGES
 
 }  // namespace fm::cli

@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
 #ifdef FACEMAP_HAVE_RENDER
     fm::cli::addRenderCommand(app, context);
 #endif
+#ifdef FACEMAP_HAVE_REVIEW_IMAGES
+    fm::cli::addReportCommand(app, context);
+#endif
 
     try {
         app.parse(argc, argv);

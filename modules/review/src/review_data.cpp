@@ -1,0 +1,309 @@
+#include "facemap/review/review_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "facemap/core/error.hpp"
+#include "facemap/pipeline/node_kinds.hpp"
+
+namespace fm::review {
+namespace {
+
+std::string trim(const std::string& text) {
+    const auto first = text.find_first_not_of(" \t");
+    const auto last = text.find_last_not_of(" \t");
+    return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+}
+
+// Shortest text that reads back as the same double.
+std::string number(double value) {
+    char buffer[32];
+    for (int precision = 1; precision <= 17; ++precision) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+        if (std::strtod(buffer, nullptr) == value) {
+            break;
+        }
+    }
+    return buffer;
+}
+
+std::string fixed2(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.2f", value);
+    return buffer;
+}
+
+}  // namespace
+
+std::vector<RegionPairs> regionPairs(const fec::MappingTable& table) {
+    std::vector<RegionPairs> result;
+    for (const fec::RegionMapping& region : table.regions) {
+        RegionPairs pairs;
+        pairs.region = region.region;
+        for (const fec::MappingPair& pair : region.forward) {
+            if (!pair.target) {
+                pairs.failed.push_back(pair.source);
+                continue;
+            }
+            const auto back = std::find_if(
+                region.backward.begin(), region.backward.end(), [&](const fec::MappingPair& b) {
+                    return b.source.expression == pair.target->expression;
+                });
+            pairs.restored.push_back(back != region.backward.end() && back->target &&
+                                     back->target->expression == pair.source.expression);
+            pairs.mapped.push_back(pair);
+        }
+        for (const fec::MappingPair& pair : region.backward) {
+            if (!pair.target) {
+                pairs.failedBackward.push_back(pair.source);
+            }
+        }
+        result.push_back(std::move(pairs));
+    }
+    return result;
+}
+
+std::string describeValues(const std::vector<std::pair<std::string, double>>& values) {
+    if (values.empty()) {
+        return "neutral";
+    }
+    std::string text;
+    for (const auto& [name, value] : values) {
+        text += (text.empty() ? "" : ", ") + name + " " + fixed2(value);
+    }
+    return text;
+}
+
+std::string describeExpression(const fec::ExpressionRef& expression) {
+    if (!expression.parameter.empty()) {
+        return expression.parameter + " " + fixed2(expression.intensity);
+    }
+    return describeValues(expression.values);
+}
+
+Eigen::VectorXd sourceVertexErrors(const pipeline::Analysis& analysis,
+                                   const fec::MappingTable& table, int vertexCount) {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(vertexCount);
+    Eigen::VectorXi count = Eigen::VectorXi::Zero(vertexCount);
+    for (const fec::RegionMapping& region : table.regions) {
+        const auto problem = std::find_if(
+            analysis.problems.begin(), analysis.problems.end(),
+            [&](const fec::RegionProblem& p) { return p.regionName() == region.region; });
+        if (problem == analysis.problems.end()) {
+            continue;
+        }
+        const auto position = region.parameters.position();
+        const fec::RegionEvaluation evaluation = problem->evaluate(position);
+        const std::vector<int>& active = problem->source().activeVertices;
+        for (std::size_t i = 0; i < active.size() && i < evaluation.vertexError.size(); ++i) {
+            const int vertex = active[i];
+            if (vertex < 0 || vertex >= vertexCount) {
+                throw Error::atField(
+                    "review", "regions/" + region.region,
+                    "vertex " + std::to_string(vertex) + " is not on the source face");
+            }
+            sum[vertex] += evaluation.vertexError[i];
+            ++count[vertex];
+        }
+    }
+    Eigen::VectorXd errors(vertexCount);
+    for (int v = 0; v < vertexCount; ++v) {
+        errors[v] = count[v] > 0 ? sum[v] / count[v] : std::numeric_limits<double>::quiet_NaN();
+    }
+    return errors;
+}
+
+std::string formatOverride(const Override& entry) {
+    std::string line = entry.label + " ->";
+    for (std::size_t i = 0; i < entry.values.size(); ++i) {
+        line +=
+            (i == 0 ? " " : ", ") + entry.values[i].first + "=" + number(entry.values[i].second);
+    }
+    return line;
+}
+
+Override parseOverrideValues(const std::string& label, const std::string& text) {
+    Override result;
+    result.label = trim(label);
+    std::stringstream rest(text);
+    std::string item;
+    while (std::getline(rest, item, ',')) {
+        item = trim(item);
+        if (item.empty()) {
+            continue;
+        }
+        const auto equals = item.find('=');
+        const std::string name = trim(item.substr(0, equals));
+        const std::string value = equals == std::string::npos ? "" : trim(item.substr(equals + 1));
+        char* end = nullptr;
+        const double parsed = std::strtod(value.c_str(), &end);
+        if (equals == std::string::npos || name.empty() || value.empty() || *end != '\0' ||
+            !std::isfinite(parsed)) {
+            throw Error::atField("review", "overrides/" + result.label,
+                                 "'" + item + "' is not parameter=number");
+        }
+        result.values.emplace_back(name, parsed);
+    }
+    return result;
+}
+
+std::string overrideLabel(const std::string& line) {
+    return trim(line.substr(0, line.find("->")));
+}
+
+std::vector<std::string> withOverride(std::vector<std::string> lines, const Override& entry) {
+    const std::string line = formatOverride(entry);
+    for (std::string& existing : lines) {
+        if (overrideLabel(existing) == entry.label) {
+            existing = line;
+            return lines;
+        }
+    }
+    lines.push_back(line);
+    return lines;
+}
+
+std::vector<std::string> withoutOverride(std::vector<std::string> lines, const std::string& label) {
+    std::erase_if(lines, [&](const std::string& line) { return overrideLabel(line) == label; });
+    return lines;
+}
+
+std::vector<RunComparison> compareRuns(const fec::MappingTable& first,
+                                       const fec::MappingTable& second) {
+    std::vector<RunComparison> rows;
+    const auto row = [&](const std::string& name) -> RunComparison& {
+        for (RunComparison& existing : rows) {
+            if (existing.region == name) {
+                return existing;
+            }
+        }
+        rows.push_back({name, std::nullopt, std::nullopt});
+        return rows.back();
+    };
+    for (const fec::RegionMapping& region : first.regions) {
+        row(region.region).first = region.parts;
+    }
+    for (const fec::RegionMapping& region : second.regions) {
+        row(region.region).second = region.parts;
+    }
+    return rows;
+}
+
+const pipeline::MappingResult& ReviewSources::mapping() const {
+    if (!result) {
+        throw Error::inFile("review", "the Review node has not run");
+    }
+    return result->as<pipeline::MappingResult>();
+}
+const pipeline::Analysis* ReviewSources::analysisValue() const {
+    return analysis ? &analysis->as<pipeline::Analysis>() : nullptr;
+}
+const FaceModel* ReviewSources::sourceModel() const {
+    return sourceFace ? &pipeline::faceModelOf(*sourceFace) : nullptr;
+}
+const FaceModel* ReviewSources::targetModel() const {
+    return targetFace ? &pipeline::faceModelOf(*targetFace) : nullptr;
+}
+const RegionSet* ReviewSources::sourceRegions() const {
+    return sourceLabels ? &sourceLabels->as<RegionSet>() : nullptr;
+}
+const RegionSet* ReviewSources::targetRegions() const {
+    return targetLabels ? &targetLabels->as<RegionSet>() : nullptr;
+}
+const ExpressionSet* ReviewSources::sourceExpressions() const {
+    return sourceSet ? &sourceSet->as<ExpressionSet>() : nullptr;
+}
+const ExpressionSet* ReviewSources::targetExpressions() const {
+    return targetSet ? &targetSet->as<ExpressionSet>() : nullptr;
+}
+
+pipeline::NodeId findNodeOfKind(const pipeline::Graph& graph, const std::string& kind) {
+    for (pipeline::NodeId id : graph.topologicalOrder()) {
+        if (graph.node(id)->kind == kind) {
+            return id;
+        }
+    }
+    return 0;
+}
+
+ReviewSources collectReviewSources(const pipeline::Graph& graph,
+                                   const pipeline::Evaluator& evaluator,
+                                   pipeline::NodeId reviewNode) {
+    ReviewSources sources;
+    sources.reviewNode = reviewNode;
+    if (graph.node(reviewNode) == nullptr ||
+        evaluator.status(reviewNode).state != pipeline::NodeState::UpToDate) {
+        return sources;
+    }
+    const auto input = [&](pipeline::NodeId node, int port) -> std::optional<pipeline::PortValue> {
+        const auto connection = graph.inputConnection(node, port);
+        if (!connection) {
+            return std::nullopt;
+        }
+        return evaluator.output(connection->fromNode, connection->fromPort);
+    };
+    const auto from = [&](pipeline::NodeId node, int port) -> pipeline::NodeId {
+        const auto connection = graph.inputConnection(node, port);
+        return connection ? connection->fromNode : 0;
+    };
+    sources.result = evaluator.output(reviewNode, 0);
+    // Along the first inputs back to the static analysis (Review <- Dynamic <- Static).
+    pipeline::NodeId node = from(reviewNode, 0);
+    while (node != 0 && graph.node(node)->kind != "static-analysis") {
+        node = from(node, 0);
+    }
+    if (node == 0) {
+        return sources;
+    }
+    sources.analysis = evaluator.output(node, 0);
+    sources.sourceSet = input(node, 0);
+    sources.sourceLabels = input(node, 1);
+    sources.targetSet = input(node, 2);
+    sources.targetLabels = input(node, 3);
+    const auto faceOf = [&](pipeline::NodeId expressions) -> std::optional<pipeline::PortValue> {
+        // Extract <- Load face; anything else in between is followed by its first input.
+        pipeline::NodeId upstream = expressions;
+        while (upstream != 0 && graph.node(upstream)->kind != pipeline::loadFaceKindId) {
+            upstream = from(upstream, 0);
+        }
+        return upstream == 0 ? std::nullopt : evaluator.output(upstream, 0);
+    };
+    sources.sourceFace = faceOf(from(node, 0));
+    sources.targetFace = faceOf(from(node, 2));
+    return sources;
+}
+
+}  // namespace fm::review
+
+namespace fm::review {
+
+void addTrainingEvent(TrainingCurves& curves, const nlohmann::json& event) {
+    const char* const origin = "training event";
+    for (const char* key : {"region", "iteration", "swarmBest", "median"}) {
+        if (!event.contains(key)) {
+            throw Error::atField(origin, key, "missing");
+        }
+    }
+    const std::string region = event.at("region").get<std::string>();
+    const auto found = std::find_if(curves.begin(), curves.end(),
+                                    [&](const auto& entry) { return entry.first == region; });
+    TrainingCurve& curve =
+        found != curves.end() ? found->second : curves.emplace_back(region, TrainingCurve{}).second;
+    const nlohmann::json& swarms = event.at("swarmBest");
+    double best = std::numeric_limits<double>::infinity();
+    if (swarms.is_array()) {
+        for (const auto& value : swarms) {
+            best = std::min(best, value.get<double>());
+        }
+    } else {
+        best = swarms.get<double>();
+    }
+    curve.iterations.push_back(event.at("iteration").get<double>());
+    curve.best.push_back(best);
+    curve.median.push_back(event.at("median").get<double>());
+}
+
+}  // namespace fm::review

@@ -1,0 +1,9 @@
+# Labelling and review logic without a GUI; the example pipeline's review; the HTML report.
+facemap_test(test_review SOURCES test_review.cpp
+             LIBRARIES FaceMap::review FaceMap::pipeline FaceMap::plugin FaceMap::io)
+add_dependencies(test_review candide3 waters)
+if(TARGET facemap_review_images)
+  # facemap report: the CLI writes report.html, the tables and every pair image.
+  facemap_test(test_review_cli SOURCES test_review_cli.cpp LIBRARIES FaceMap::fec_io FaceMap::render)
+  add_dependencies(test_review_cli facemap candide3 waters)
+endif()

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
     fm::cli::addMapCommand(app, context);
     fm::cli::addTrainCommand(app, context);
     fm::cli::addExperimentCommand(app, context);
+    fm::cli::addRetargetCommand(app, context);
+    fm::cli::addRetargetMapCommand(app, context);
 #ifdef FACEMAP_HAVE_RENDER
     fm::cli::addRenderCommand(app, context);
 #endif

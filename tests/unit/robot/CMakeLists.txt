@@ -13,9 +13,30 @@ target_include_directories(test_robot_plugins PRIVATE ${sim_robot_dir})
 add_dependencies(test_robot_plugins sim_robot)
 
 if(TARGET serial_servo)
+  find_package(Qt6 REQUIRED COMPONENTS SerialPort)
   facemap_test(test_serial_servo
     SOURCES test_serial_servo.cpp maestro_simulator.cpp
             ${CMAKE_SOURCE_DIR}/plugins/serial-servo/maestro_driver.cpp
     LIBRARIES FaceMap::robot Qt6::SerialPort nlohmann_json::nlohmann_json)
   target_include_directories(test_serial_servo PRIVATE ${CMAKE_SOURCE_DIR}/plugins/serial-servo)
 endif()
+
+# Command-line tests of robot faces (same runner as tests/cli).
+function(facemap_robot_cli_test name)
+  cmake_parse_arguments(ARG "" "EXIT;OUTPUT" "ARGS" ${ARGN})
+  list(JOIN ARG_ARGS "|" joined)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:facemap>|${joined}"
+            -DEXPECTED_EXIT=${ARG_EXIT} "-DEXPECTED_OUTPUT=${ARG_OUTPUT}"
+            -P ${CMAKE_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+endfunction()
+# The whole pipeline candide3 -> sim-robot: the robot's expressions recorded with noise.
+facemap_robot_cli_test(robot_run_candide3_to_sim_robot EXIT 0
+  OUTPUT "pipeline finished: 10 nodes, 0 failed"
+  ARGS run ${FACEMAP_RESOURCES}/pipelines/candide3-to-sim-robot.fmproj -q
+       -o ${CMAKE_CURRENT_BINARY_DIR}/run-sim-robot)
+facemap_robot_cli_test(robot_plugins_lists_drivers EXIT 0
+  OUTPUT "sim-robot 1.0.0 (robot-driver)" ARGS plugins)
+facemap_robot_cli_test(example_face_loads EXIT 0 OUTPUT "vertices:   4"
+  ARGS info ${CMAKE_SOURCE_DIR}/plugins/example-face/pyramid.exface)

@@ -2,6 +2,7 @@
 // The node kinds of the cloning pipeline, shared by the studio and `facemap run`.
 // Values on the ports: Face = fm::LoadedFace, Expressions = fm::ExpressionSet.
 
+#include <functional>
 #include <memory>
 
 #include "facemap/pipeline/graph.hpp"
@@ -20,6 +21,9 @@ namespace fm::pipeline {
 
 // The mapping stages (label regions ... export); part of standardNodeRegistry().
 void addMappingNodeKinds(NodeRegistry& registry);
+// The Robot face node (robot_node_kinds.cpp); `plugins` gives the manager when it is needed.
+void addRobotNodeKinds(NodeRegistry& registry,
+                       std::function<std::shared_ptr<const PluginManager>()> plugins);
 
 // The kind that reads a face; its output is what faceModelOf() reads. Port values carry no
 // C++ type, so viewers ask for faces only from kinds known to make them.

@@ -8,7 +8,9 @@ add_library(FaceMap::warnings ALIAS facemap_warnings)
 function(facemap_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  # Installed headers live in <prefix>/include (cmake/FaceMapInstall.cmake).
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:include>)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE} facemap_warnings)
   install(TARGETS ${name} LIBRARY DESTINATION lib)
 endfunction()

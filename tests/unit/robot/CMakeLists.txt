@@ -40,3 +40,10 @@ facemap_robot_cli_test(robot_plugins_lists_drivers EXIT 0
   OUTPUT "sim-robot 1.0.0 (robot-driver)" ARGS plugins)
 facemap_robot_cli_test(example_face_loads EXIT 0 OUTPUT "vertices:   4"
   ARGS info ${CMAKE_SOURCE_DIR}/plugins/example-face/pyramid.exface)
+
+# Plugin authors: install into a temporary prefix, build the template out of tree, load it.
+add_test(NAME install.example_face_out_of_tree
+  COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/out-of-tree
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.cmake)
+set_tests_properties(install.example_face_out_of_tree PROPERTIES LABELS "install" TIMEOUT 900)

@@ -407,7 +407,7 @@ void experimentTable5(Experiment& experiment) {
     auto& md = experiment.markdown();
     md << "Original PSO on the " << experiment.facesLabel() << " mouth, " << swarms
        << " independent swarms; each run stops when the median of the swarm bests reaches the "
-          "fitness of the manual parameters (every weight 1, r_s = 0.5, r_d = 0.25): "
+          "fitness of the manual parameters (every weight 1, r_s = 2, r_d = 0.5): "
        << fixed(target, 6) << ", or after " << limit << " iterations.\n\n"
        << "| # of Particles | # of Iterations to Desired Result | # of Mapping Runs | median "
           "at stop |\n|---|---|---|---|\n";
@@ -453,6 +453,26 @@ void experimentTable5(Experiment& experiment) {
             medianSeries(runs[r], runs[r].label + " particles", false, static_cast<int>(r)));
     }
     panel.references.push_back({"manual parameters " + fixed(target), target});
+    // Iterations start at 1; a run that stops there is a single dot, so keep 0 .. last + 1.
+    int lastIteration = 1;
+    for (const SwarmRun& run : runs) {
+        lastIteration = std::max(lastIteration, run.state.history.back().iteration);
+    }
+    panel.xMin = 0.0;
+    panel.xMax = static_cast<double>(lastIteration) + 1.0;
+    panel.integerX = true;
+    // Single dots give no range to fit; frame the medians and the goal.
+    double low = target;
+    double high = target;
+    for (const SwarmRun& run : runs) {
+        for (const training::IterationRecord& record : run.state.history) {
+            low = std::min(low, record.median);
+            high = std::max(high, record.median);
+        }
+    }
+    const double air = 0.15 * std::max(high - low, 1e-3);
+    panel.yMin = low - air;
+    panel.yMax = high + air;
     figure.panels.push_back(panel);
     experiment.plot("table5.png", figure);
 #endif
@@ -609,6 +629,10 @@ void experimentFig26(Experiment& experiment) {
                                   {"fig28", 1000, true},
                                   {"fig29", 10, false}};
     std::string csv = "figure,particles,iteration,swarm,particle,distance_to_swarm_mean,speed\n";
+#ifdef FACEMAP_HAVE_REPORT
+    // Drawn after the table: an image between its rows would split the Markdown table.
+    std::vector<std::pair<std::string, report::Figure>> figures;
+#endif
     auto& md = experiment.markdown();
     md << "Original PSO on the " << experiment.facesLabel() << " mouth, " << swarms
        << " swarms. Figs. 26-28: at the iteration where the median best first reaches the manual "
@@ -661,10 +685,15 @@ void experimentFig26(Experiment& experiment) {
         speed.bars.push_back(report::histogram(spread.speed, 20));
         speed.bars.back().colour = 1;
         figure.panels = {distance, speed};
-        experiment.plot(c.figure + ".png", figure);
+        figures.emplace_back(c.figure + ".png", std::move(figure));
 #endif
     }
     md << "\n";
+#ifdef FACEMAP_HAVE_REPORT
+    for (const auto& [name, figure] : figures) {
+        experiment.plot(name, figure);
+    }
+#endif
     experiment.writeText("fig26.csv", csv);
     experiment.noPlotsNote();
     experiment.finish("Figs. 26-29: particle distance and speed of the original PSO");
@@ -840,6 +869,7 @@ void experimentTable6(Experiment& experiment) {
         panel.xLabel = "iteration";
         panel.yLabel = "best fitness";
         panel.series = swarmSeries(runs[r], 5);
+        panel.series.front().name = "each swarm";
         panel.series.push_back(medianSeries(runs[r], "median", false, 0));
         figure.panels.push_back(panel);
     }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "facemap/core/error.hpp"
@@ -99,7 +100,7 @@ void drawPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& panel) {
         QCPGraph* graph = plot.addGraph(xAxis, yAxis);
         QColor colour = paletteColour(series.colour >= 0 ? series.colour : static_cast<int>(i));
         if (series.thin) {
-            colour.setAlpha(90);
+            colour.setAlpha(130);
         }
         graph->setPen(QPen(colour, series.thin ? 1.0 : 2.0));
         switch (series.style) {
@@ -113,6 +114,10 @@ void drawPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& panel) {
                 graph->setLineStyle(QCPGraph::lsNone);
                 graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour, 4));
                 break;
+        }
+        if (series.x.size() == 1 && series.style != SeriesStyle::Points) {
+            // A line of one point draws nothing; a dot shows where it is.
+            graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour, 7));
         }
         graph->setData(QVector<double>(series.x.begin(), series.x.end()),
                        QVector<double>(series.y.begin(), series.y.end()));
@@ -171,6 +176,32 @@ void drawPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& panel) {
     }
     if (!panel.bars.empty() && !panel.logY && !panel.yMin) {
         setRange(yAxis, 0.0, std::nullopt);  // counts start at zero
+        // Counts: whole-number ticks only.
+        QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
+        ticker->setTickStep(1.0);
+        ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+        yAxis->setTicker(ticker);
+    }
+    if (!panel.bars.empty() && !panel.logX) {
+        // Whole bars, with a little air, rather than the centres' range.
+        double low = std::numeric_limits<double>::infinity();
+        double high = -low;
+        for (const Bars& bars : panel.bars) {
+            for (double centre : bars.centres) {
+                low = std::min(low, centre - 0.5 * bars.width);
+                high = std::max(high, centre + 0.5 * bars.width);
+            }
+        }
+        if (low < high) {
+            const double air = 0.03 * (high - low);
+            xAxis->setRange(low - air, high + air);
+        }
+    }
+    if (panel.integerX && !panel.logX) {
+        QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
+        ticker->setTickStep(1.0);
+        ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+        xAxis->setTicker(ticker);
     }
     setRange(xAxis, panel.xMin, panel.xMax);
     setRange(yAxis, panel.yMin, panel.yMax);

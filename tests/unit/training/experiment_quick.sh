@@ -15,10 +15,20 @@ md="$work/$name.md"
 grep -q "Run time [0-9.]* s" "$md" || fail "no run time in $md"
 has() { grep -qF -- "$2" "$1" || fail "$1 lacks: $2"; }
 rows() { tail -n +2 "$1" | wc -l; }
+# A real image: a PNG that ImageMagick decodes, at least MIN_W x MIN_H pixels, with more than
+# a handful of colours (a blank or failed render has one or two) and not almost empty bytes.
 png() {
   [ "$plots" = 1 ] || return 0
-  [ -s "$work/$1" ] || fail "no chart $1"
-  file "$work/$1" | grep -q "PNG image data" || fail "$1 is not a PNG"
+  local image="$work/$1" min_w=${2:-800} min_h=${3:-400}
+  [ -s "$image" ] || fail "no chart $1"
+  file "$image" | grep -q "PNG image data" || fail "$1 is not a PNG"
+  local info
+  info=$(identify -format "%m %w %h %k" "$image" 2>&1) || fail "$1 does not decode: $info"
+  read -r format width height colours <<<"$info"
+  [ "$format" = PNG ] || fail "$1: format $format"
+  [ "$width" -ge "$min_w" ] && [ "$height" -ge "$min_h" ] || fail "$1: ${width}x${height} too small"
+  [ "$colours" -ge 16 ] || fail "$1: only $colours colours, blank?"
+  [ "$(stat -c %s "$image")" -ge 10000 ] || fail "$1: under 10 kB, nearly empty"
   has "$md" "]($1)"
 }
 case "$name" in
@@ -48,6 +58,7 @@ fig26)
   # 3 swarms x (10 + 50 + 10) particles.
   [ "$(rows "$work/fig26.csv")" -eq 210 ] || fail "fig26.csv: expected 210 particles"
   png fig26.png
+  png fig27.png
   png fig29.png
   ;;
 table6)
@@ -63,7 +74,7 @@ table6)
   grep -q '"format": "facemap.mapping-table"' "$work/table6-mapping-table.json" || fail "table format"
   png fig32.png
   for region in mouth jaw left_eyebrow right_eyebrow; do
-    png "table6-$region.png"  # source | target pairs, rendered offscreen
+    png "table6-$region.png" 800 400  # source | target pairs, rendered offscreen
   done
   ;;
 *)

@@ -43,6 +43,7 @@ struct Panel {
     std::vector<ReferenceLine> references;  // horizontal, dashed (e.g. the goal fitness)
     bool logX = false;
     bool logY = false;
+    bool integerX = false;                         // whole-number ticks only (iterations)
     std::optional<double> xMin, xMax, yMin, yMax;  // unset: fitted to the data
 };
 

@@ -12,6 +12,8 @@ facemap_library(facemap_ui
 if(TARGET FaceMap::render)
   target_link_libraries(facemap_ui PUBLIC FaceMap::render)
 endif()
+# Labelling and review widgets: their logic and pictures (modules/review, added after ui).
+target_link_libraries(facemap_ui PUBLIC FaceMap::review_images)
 target_compile_definitions(facemap_ui PRIVATE QCUSTOMPLOT_USE_LIBRARY)
 set_target_properties(facemap_ui PROPERTIES AUTOMOC ON)
 vtk_module_autoinit(TARGETS facemap_ui MODULES ${VTK_LIBRARIES})

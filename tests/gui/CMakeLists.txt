@@ -33,3 +33,9 @@ facemap_gui_test(test_gui_face_viewport SOURCES test_face_viewport.cpp
 add_test(NAME test_gui_face_viewport_hidpi COMMAND test_gui_face_viewport)
 set_tests_properties(test_gui_face_viewport_hidpi PROPERTIES LABELS gui TIMEOUT 180
                      ENVIRONMENT QT_SCALE_FACTOR=2)
+
+# Labelling and review: clicks, box and brush on known geometry, labels round trip, the
+# example run's review grid and an override through save and reload.
+facemap_gui_test(test_gui_labelling_review SOURCES test_labelling_review.cpp
+                 LIBRARIES FaceMap::ui FaceMap::review FaceMap::plugin FaceMap::io)
+add_dependencies(test_gui_labelling_review candide3 waters)

@@ -35,6 +35,7 @@
 #include "facemap/pipeline/node_kinds.hpp"
 #include "facemap/pipeline/project.hpp"
 #include "facemap/ui/face_viewport.hpp"
+#include "facemap/ui/review_docks.hpp"
 #include "facemap/ui/fitness_plot.hpp"
 #include "facemap/ui/node_editor_model.hpp"
 #include "facemap/ui/node_editor_scene.hpp"
@@ -82,6 +83,7 @@ MainWindow::MainWindow(const pipeline::NodeRegistry& registry, QWidget* parent)
     createActions();
     createDocks();
     createMenus();
+    attachReviewDocks(*this);  // Review menu; Labelling and Review docks
 
     runState_ = new QLabel(tr("Ready"), this);
     statusBar()->addPermanentWidget(runState_);

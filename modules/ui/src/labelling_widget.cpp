@@ -1,0 +1,635 @@
+#include "facemap/ui/labelling_widget.hpp"
+
+#include <QAction>
+#include <QButtonGroup>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPixmap>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QRubberBand>
+#include <QScrollArea>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QToolButton>
+#include <QUndoCommand>
+#include <QUndoStack>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "facemap/core/error.hpp"
+#include "facemap/io/documents.hpp"
+#include "facemap/render/face_scene.hpp"
+#include "facemap/review/region_editing.hpp"
+#include "facemap/ui/face_viewport.hpp"
+
+namespace fm::ui {
+
+// One labelling step: the labels before and after (a few hundred ints), so undo needs no
+// inverse of each edit.
+class LabelsCommand : public QUndoCommand {
+  public:
+    LabelsCommand(LabellingWidget* widget, const QString& text, RegionSet before, RegionSet after,
+                  QString currentAfter)
+        : QUndoCommand(text),
+          widget_(widget),
+          before_(std::move(before)),
+          after_(std::move(after)),
+          currentBefore_(widget->current_),
+          currentAfter_(std::move(currentAfter)) {}
+    void undo() override {
+        widget_->current_ = currentBefore_;
+        widget_->setLabels(before_);
+    }
+    void redo() override {
+        widget_->current_ = currentAfter_;
+        widget_->setLabels(after_);
+    }
+
+  private:
+    LabellingWidget* widget_;
+    RegionSet before_, after_;
+    QString currentBefore_, currentAfter_;
+};
+
+namespace {
+
+constexpr int kSliderSteps = 200;
+
+QIcon colourIcon(const std::array<std::uint8_t, 3>& colour) {
+    QPixmap pixmap(14, 14);
+    pixmap.fill(QColor(colour[0], colour[1], colour[2]));
+    return QIcon(pixmap);
+}
+
+}  // namespace
+
+LabellingWidget::LabellingWidget(QWidget* parent) : QWidget(parent) {
+    undo_ = new QUndoStack(this);
+    undoAction_ = undo_->createUndoAction(this, tr("Undo labelling"));
+    undoAction_->setShortcut(QKeySequence::Undo);
+    undoAction_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    redoAction_ = undo_->createRedoAction(this, tr("Redo labelling"));
+    redoAction_->setShortcut(QKeySequence::Redo);
+    redoAction_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    addAction(undoAction_);
+    addAction(redoAction_);
+
+    viewport_ = new FaceViewport(this);
+    viewport_->setObjectName(QStringLiteral("labellingViewport"));
+    viewport_->installEventFilter(this);
+    viewport_->setMinimumSize(320, 320);
+    connect(viewport_, &FaceViewport::vertexPicked, this, &LabellingWidget::onVertexPicked);
+    rubberBand_ = new QRubberBand(QRubberBand::Rectangle, viewport_);
+
+    // Tools row.
+    auto* toolRow = new QHBoxLayout;
+    tools_ = new QButtonGroup(this);
+    const auto toolButton = [&](const QString& text, Tool tool, const QString& tip) {
+        auto* button = new QToolButton(this);
+        button->setText(text);
+        button->setCheckable(true);
+        button->setToolTip(tip);
+        tools_->addButton(button, static_cast<int>(tool));
+        toolRow->addWidget(button);
+    };
+    toolButton(tr("Pick"), Tool::Pick, tr("Click a vertex; drag to orbit"));
+    toolButton(tr("Box"), Tool::Box, tr("Drag a rectangle"));
+    toolButton(tr("Brush"), Tool::Brush, tr("Paint over vertices"));
+    tools_->button(0)->setChecked(true);
+    connect(tools_, &QButtonGroup::idClicked, this,
+            [this](int id) { setTool(static_cast<Tool>(id)); });
+    auto* add = new QRadioButton(tr("Add"), this);
+    auto* remove = new QRadioButton(tr("Remove"), this);
+    add->setChecked(true);
+    connect(remove, &QRadioButton::toggled, this, [this](bool on) { removing_ = on; });
+    toolRow->addSpacing(8);
+    toolRow->addWidget(add);
+    toolRow->addWidget(remove);
+    toolRow->addSpacing(8);
+    toolRow->addWidget(new QLabel(tr("Brush"), this));
+    brushRadius_ = new QSpinBox(this);
+    brushRadius_->setRange(2, 200);
+    brushRadius_->setValue(18);
+    brushRadius_->setSuffix(tr(" px"));
+    toolRow->addWidget(brushRadius_);
+    toolRow->addStretch();
+    auto* undoButton = new QToolButton(this);
+    undoButton->setDefaultAction(undoAction_);
+    auto* redoButton = new QToolButton(this);
+    redoButton->setDefaultAction(redoAction_);
+    toolRow->addWidget(undoButton);
+    toolRow->addWidget(redoButton);
+
+    // Region list and its buttons.
+    regionList_ = new QListWidget(this);
+    regionList_->setObjectName(QStringLiteral("regionList"));
+    connect(regionList_, &QListWidget::currentRowChanged, this, [this](int row) {
+        if (row >= 0 && row < static_cast<int>(labels_.regions.size())) {
+            current_ = QString::fromStdString(labels_.regions[static_cast<std::size_t>(row)].name);
+            viewport_->setHighlightedVertices(
+                labels_.regions[static_cast<std::size_t>(row)].vertices);
+            refreshStatus();
+        }
+    });
+    auto* regionButtons = new QHBoxLayout;
+    const auto button = [&](const QString& text, auto slot) {
+        auto* b = new QPushButton(text, this);
+        connect(b, &QPushButton::clicked, this, slot);
+        regionButtons->addWidget(b);
+    };
+    button(tr("New…"), [this] { promptNewRegion(); });
+    button(tr("Rename…"), [this] { promptRename(); });
+    button(tr("Delete"), [this] { deleteRegion(current_); });
+    auto* fileButtons = new QHBoxLayout;
+    auto* load = new QPushButton(tr("Load labels…"), this);
+    auto* save = new QPushButton(tr("Save labels…"), this);
+    connect(load, &QPushButton::clicked, this, [this] { chooseAndLoad(); });
+    connect(save, &QPushButton::clicked, this, [this] { chooseAndSave(); });
+    fileButtons->addWidget(load);
+    fileButtons->addWidget(save);
+
+    // Parameter sliders.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    sliders_ = new QWidget(scroll);
+    new QGridLayout(sliders_);
+    scroll->setWidget(sliders_);
+
+    auto* side = new QWidget(this);
+    auto* sideLayout = new QVBoxLayout(side);
+    sideLayout->setContentsMargins(0, 0, 0, 0);
+    sideLayout->addWidget(new QLabel(tr("Regions"), side));
+    sideLayout->addWidget(regionList_, 2);
+    sideLayout->addLayout(regionButtons);
+    sideLayout->addLayout(fileButtons);
+    sideLayout->addWidget(new QLabel(tr("Parameters (deform to separate vertices)"), side));
+    sideLayout->addWidget(scroll, 3);
+
+    auto* splitter = new QSplitter(this);
+    auto* left = new QWidget(this);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    leftLayout->addLayout(toolRow);
+    leftLayout->addWidget(viewport_, 1);
+    status_ = new QLabel(this);
+    status_->setObjectName(QStringLiteral("labellingStatus"));
+    status_->setWordWrap(true);
+    leftLayout->addWidget(status_);
+    splitter->addWidget(left);
+    splitter->addWidget(side);
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 1);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(splitter);
+    refreshStatus();
+}
+
+LabellingWidget::~LabellingWidget() = default;
+
+void LabellingWidget::setFace(const FaceModel* model, std::shared_ptr<const void> owner,
+                              RegionSet labels) {
+    model_ = model;
+    owner_ = std::move(owner);
+    undo_->clear();
+    lastPicked_ = -1;
+    message_.clear();
+    if (model_ == nullptr) {
+        labels_ = {};
+        current_.clear();
+        values_.resize(0);
+        rebuildSliders();
+        refreshRegionList();
+        refreshStatus();
+        return;
+    }
+    labels.faceName = model_->name;
+    labels.vertexCount = model_->vertexCount();
+    values_ = model_->neutralValues();
+    viewport_->setMesh(model_->neutral);
+    viewport_->scene().setVertexPointsVisible(true, 4.0, std::nullopt);
+    current_ =
+        labels.regions.empty() ? QString() : QString::fromStdString(labels.regions.front().name);
+    rebuildSliders();
+    setLabels(labels);
+    viewport_->resetView();
+}
+
+void LabellingWidget::setLabels(const RegionSet& labels) {
+    labels_ = labels;
+    if (labels_.find(current_.toStdString()) == nullptr) {
+        current_ = labels_.regions.empty() ? QString()
+                                           : QString::fromStdString(labels_.regions.back().name);
+    }
+    refreshRegionList();
+    refreshColours();
+    refreshStatus();
+    emit labelsChanged();
+}
+
+void LabellingWidget::pushEdit(const QString& text, const RegionSet& after) {
+    undo_->push(new LabelsCommand(this, text, labels_, after, current_));
+}
+
+void LabellingWidget::refreshRegionList() {
+    const QSignalBlocker blocker(regionList_);
+    regionList_->clear();
+    int currentRow = -1;
+    for (std::size_t r = 0; r < labels_.regions.size(); ++r) {
+        const Region& region = labels_.regions[r];
+        auto* item = new QListWidgetItem(colourIcon(region.colour),
+                                         tr("%1  (%2 vertices)")
+                                             .arg(QString::fromStdString(region.name))
+                                             .arg(region.vertices.size()),
+                                         regionList_);
+        item->setData(Qt::UserRole, QString::fromStdString(region.name));
+        if (QString::fromStdString(region.name) == current_) {
+            currentRow = static_cast<int>(r);
+        }
+    }
+    regionList_->setCurrentRow(currentRow);
+}
+
+void LabellingWidget::refreshColours() {
+    if (model_ == nullptr) {
+        return;
+    }
+    viewport_->setRegionColours(labels_);
+    const Region* region = labels_.find(current_.toStdString());
+    viewport_->setHighlightedVertices(region ? region->vertices : std::vector<int>{});
+}
+
+QString LabellingWidget::statusText() const {
+    if (model_ == nullptr) {
+        return tr("No face to label: run the pipeline, then choose Label regions.");
+    }
+    QString text = tr("%1: %2 vertices, %3 regions")
+                       .arg(QString::fromStdString(model_->name))
+                       .arg(model_->vertexCount())
+                       .arg(labels_.regions.size());
+    if (const Region* region = labels_.find(current_.toStdString())) {
+        text += tr(" | current: %1 (%2 vertices)").arg(current_).arg(region->vertices.size());
+    }
+    if (lastPicked_ >= 0) {
+        QStringList in;
+        for (const std::string& name : review::regionsOfVertex(labels_, lastPicked_)) {
+            in << QString::fromStdString(name);
+        }
+        text += tr(" | vertex %1 in %2")
+                    .arg(lastPicked_)
+                    .arg(in.isEmpty() ? tr("no region") : in.join(QStringLiteral(", ")));
+    }
+    if (!message_.isEmpty()) {
+        text += QStringLiteral(" | ") + message_;
+    }
+    return text;
+}
+
+void LabellingWidget::refreshStatus() {
+    status_->setText(statusText());
+}
+
+void LabellingWidget::rebuildSliders() {
+    auto* grid = static_cast<QGridLayout*>(sliders_->layout());
+    while (QLayoutItem* item = grid->takeAt(0)) {
+        delete item->widget();
+        delete item;
+    }
+    sliderList_.clear();
+    if (model_ == nullptr) {
+        return;
+    }
+    for (int p = 0; p < model_->parameterCount(); ++p) {
+        const Parameter& parameter = model_->parameters[static_cast<std::size_t>(p)];
+        auto* name = new QLabel(QString::fromStdString(parameter.name), sliders_);
+        auto* slider = new QSlider(Qt::Horizontal, sliders_);
+        slider->setRange(0, kSliderSteps);
+        const double span = parameter.maximum - parameter.minimum;
+        slider->setValue(span > 0
+                             ? static_cast<int>(std::lround(
+                                   (parameter.neutral - parameter.minimum) / span * kSliderSteps))
+                             : 0);
+        connect(slider, &QSlider::valueChanged, this, [this, p](int position) {
+            const Parameter& par = model_->parameters[static_cast<std::size_t>(p)];
+            const double value =
+                par.minimum + (par.maximum - par.minimum) * position / kSliderSteps;
+            if (values_[p] != value) {
+                values_[p] = value;
+                viewport_->setPositions(model_->deform(values_));
+            }
+        });
+        grid->addWidget(name, p, 0);
+        grid->addWidget(slider, p, 1);
+        sliderList_.push_back(slider);
+    }
+    grid->setColumnStretch(1, 1);
+    grid->setRowStretch(model_->parameterCount(), 1);
+}
+
+void LabellingWidget::setParameter(int parameter, double value) {
+    if (model_ == nullptr || parameter < 0 || parameter >= model_->parameterCount()) {
+        return;
+    }
+    const Parameter& par = model_->parameters[static_cast<std::size_t>(parameter)];
+    values_[parameter] = std::clamp(value, par.minimum, par.maximum);
+    {
+        const QSignalBlocker blocker(sliderList_[static_cast<std::size_t>(parameter)]);
+        const double span = par.maximum - par.minimum;
+        sliderList_[static_cast<std::size_t>(parameter)]->setValue(
+            span > 0 ? static_cast<int>(
+                           std::lround((values_[parameter] - par.minimum) / span * kSliderSteps))
+                     : 0);
+    }
+    viewport_->setPositions(model_->deform(values_));
+}
+
+QSlider* LabellingWidget::parameterSlider(int parameter) const {
+    return parameter >= 0 && parameter < static_cast<int>(sliderList_.size())
+               ? sliderList_[static_cast<std::size_t>(parameter)]
+               : nullptr;
+}
+
+void LabellingWidget::setTool(Tool tool) {
+    tool_ = tool;
+    if (QAbstractButton* b = tools_->button(static_cast<int>(tool))) {
+        b->setChecked(true);
+    }
+    viewport_->setPickingEnabled(tool == Tool::Pick);
+}
+
+void LabellingWidget::setRemoving(bool removing) {
+    removing_ = removing;
+}
+void LabellingWidget::setBrushRadius(int pixels) {
+    brushRadius_->setValue(pixels);
+}
+int LabellingWidget::brushRadius() const {
+    return brushRadius_->value();
+}
+
+bool LabellingWidget::createRegion(const QString& name) {
+    RegionSet after = labels_;
+    try {
+        review::addRegion(after, name.trimmed().toStdString(), review::nextRegionColour(after));
+    } catch (const Error& error) {
+        message_ = QString::fromUtf8(error.what());
+        refreshStatus();
+        return false;
+    }
+    message_.clear();
+    undo_->push(
+        new LabelsCommand(this, tr("New region %1").arg(name), labels_, after, name.trimmed()));
+    return true;
+}
+
+bool LabellingWidget::renameRegion(const QString& from, const QString& to) {
+    RegionSet after = labels_;
+    try {
+        review::renameRegion(after, from.toStdString(), to.trimmed().toStdString());
+    } catch (const Error& error) {
+        message_ = QString::fromUtf8(error.what());
+        refreshStatus();
+        return false;
+    }
+    message_.clear();
+    undo_->push(new LabelsCommand(this, tr("Rename %1 to %2").arg(from, to), labels_, after,
+                                  current_ == from ? to.trimmed() : current_));
+    return true;
+}
+
+bool LabellingWidget::deleteRegion(const QString& name) {
+    RegionSet after = labels_;
+    try {
+        review::removeRegion(after, name.toStdString());
+    } catch (const Error& error) {
+        message_ = QString::fromUtf8(error.what());
+        refreshStatus();
+        return false;
+    }
+    message_.clear();
+    pushEdit(tr("Delete region %1").arg(name), after);
+    return true;
+}
+
+bool LabellingWidget::setCurrentRegion(const QString& name) {
+    if (labels_.find(name.toStdString()) == nullptr) {
+        return false;
+    }
+    current_ = name;
+    refreshRegionList();
+    refreshColours();
+    refreshStatus();
+    return true;
+}
+
+QString LabellingWidget::currentRegion() const {
+    return current_;
+}
+
+bool LabellingWidget::applyToCurrentRegion(const std::vector<int>& vertices, bool remove) {
+    if (labels_.find(current_.toStdString()) == nullptr) {
+        message_ = tr("create or choose a region first");
+        refreshStatus();
+        return false;
+    }
+    RegionSet after = labels_;
+    int changed = 0;
+    try {
+        changed = remove ? review::removeVertices(after, current_.toStdString(), vertices)
+                         : review::addVertices(after, current_.toStdString(), vertices);
+    } catch (const Error& error) {
+        message_ = QString::fromUtf8(error.what());
+        refreshStatus();
+        return false;
+    }
+    message_ = remove ? tr("%1 removed").arg(changed) : tr("%1 added").arg(changed);
+    if (changed == 0) {
+        refreshStatus();
+        return true;
+    }
+    pushEdit(remove ? tr("Remove %1 vertices from %2").arg(changed).arg(current_)
+                    : tr("Add %1 vertices to %2").arg(changed).arg(current_),
+             after);
+    return true;
+}
+
+std::vector<int> LabellingWidget::verticesInBox(const QRect& rectangle) const {
+    if (model_ == nullptr) {
+        return {};
+    }
+    std::vector<Eigen::Vector2d> projected;
+    projected.reserve(static_cast<std::size_t>(model_->vertexCount()));
+    for (int v = 0; v < model_->vertexCount(); ++v) {
+        const QPointF p = viewport_->vertexPosition(v);
+        projected.emplace_back(p.x(), p.y());
+    }
+    const QRectF r = QRectF(rectangle).normalized();
+    return review::verticesInRectangle(projected, {r.left(), r.top()}, {r.right(), r.bottom()});
+}
+
+std::vector<int> LabellingWidget::verticesNear(const QPointF& centre, double radius) const {
+    std::vector<Eigen::Vector2d> projected;
+    for (int v = 0; model_ && v < model_->vertexCount(); ++v) {
+        const QPointF p = viewport_->vertexPosition(v);
+        projected.emplace_back(p.x(), p.y());
+    }
+    return review::verticesInCircle(projected, {centre.x(), centre.y()}, radius);
+}
+
+void LabellingWidget::onVertexPicked(int vertex, Qt::KeyboardModifiers modifiers) {
+    if (tool_ != Tool::Pick || vertex < 0) {
+        return;
+    }
+    lastPicked_ = vertex;
+    const bool remove = removing_ || modifiers.testFlag(Qt::ShiftModifier);
+    if (!applyToCurrentRegion({vertex}, remove)) {
+        return;
+    }
+    refreshStatus();
+}
+
+bool LabellingWidget::eventFilter(QObject* watched, QEvent* event) {
+    if (watched != viewport_ || tool_ == Tool::Pick || model_ == nullptr) {
+        return QWidget::eventFilter(watched, event);
+    }
+    auto* mouse = dynamic_cast<QMouseEvent*>(event);
+    if (mouse == nullptr) {
+        return QWidget::eventFilter(watched, event);
+    }
+    const QPoint at = mouse->position().toPoint();
+    switch (event->type()) {
+        case QEvent::MouseButtonPress:
+            if (mouse->button() != Qt::LeftButton) {
+                return false;  // middle/right still pan and zoom
+            }
+            gestureStart_ = at;
+            gestureRemoves_ = removing_ || mouse->modifiers().testFlag(Qt::ShiftModifier);
+            brushed_.clear();
+            if (tool_ == Tool::Box) {
+                rubberBand_->setGeometry(QRect(at, QSize()));
+                rubberBand_->show();
+            } else {
+                brushed_ = verticesNear(at, brushRadius());
+            }
+            return true;
+        case QEvent::MouseMove:
+            if (!gestureStart_) {
+                return false;
+            }
+            if (tool_ == Tool::Box) {
+                rubberBand_->setGeometry(QRect(*gestureStart_, at).normalized());
+            } else {
+                for (int v : verticesNear(at, brushRadius())) {
+                    brushed_.push_back(v);
+                }
+            }
+            return true;
+        case QEvent::MouseButtonRelease: {
+            if (!gestureStart_ || mouse->button() != Qt::LeftButton) {
+                return false;
+            }
+            std::vector<int> chosen;
+            if (tool_ == Tool::Box) {
+                rubberBand_->hide();
+                chosen = verticesInBox(QRect(*gestureStart_, at));
+            } else {
+                for (int v : verticesNear(at, brushRadius())) {
+                    brushed_.push_back(v);
+                }
+                chosen = brushed_;
+            }
+            gestureStart_.reset();
+            applyToCurrentRegion(chosen, gestureRemoves_);
+            return true;
+        }
+        default:
+            return QWidget::eventFilter(watched, event);
+    }
+}
+
+bool LabellingWidget::saveLabels(const QString& path) {
+    try {
+        io::saveRegions(path.toStdString(), labels_);
+    } catch (const Error& error) {
+        message_ = QString::fromUtf8(error.what());
+        refreshStatus();
+        return false;
+    }
+    message_ = tr("saved %1").arg(path);
+    undo_->setClean();
+    refreshStatus();
+    emit labelsSaved(path);
+    return true;
+}
+
+bool LabellingWidget::loadLabels(const QString& path) {
+    RegionSet loaded;
+    try {
+        loaded = io::loadRegions(path.toStdString());
+        if (model_ != nullptr && loaded.vertexCount != 0 &&
+            loaded.vertexCount != model_->vertexCount()) {
+            throw Error::inFile(path.toStdString(), "labels made for " +
+                                                        std::to_string(loaded.vertexCount) +
+                                                        " vertices, the face has " +
+                                                        std::to_string(model_->vertexCount()));
+        }
+        if (model_ != nullptr) {
+            loaded.vertexCount = model_->vertexCount();
+            loaded.normalise(path.toStdString());
+        }
+    } catch (const Error& error) {
+        message_ = QString::fromUtf8(error.what());
+        refreshStatus();
+        return false;
+    }
+    message_ = tr("loaded %1").arg(path);
+    pushEdit(tr("Load labels"), loaded);
+    return true;
+}
+
+void LabellingWidget::chooseAndSave() {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save labels"), QString(), tr("Labels (*.json)"));
+    if (!path.isEmpty()) {
+        saveLabels(path);
+    }
+}
+
+void LabellingWidget::chooseAndLoad() {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load labels"), QString(), tr("Labels (*.json)"));
+    if (!path.isEmpty()) {
+        loadLabels(path);
+    }
+}
+
+void LabellingWidget::promptNewRegion() {
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("New region"), tr("Name:"),
+                                               QLineEdit::Normal, QString(), &ok);
+    if (ok) {
+        createRegion(name);
+    }
+}
+
+void LabellingWidget::promptRename() {
+    if (current_.isEmpty()) {
+        return;
+    }
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Rename region"), tr("Name:"),
+                                               QLineEdit::Normal, current_, &ok);
+    if (ok) {
+        renameRegion(current_, name);
+    }
+}
+
+}  // namespace fm::ui

@@ -37,5 +37,5 @@ set_tests_properties(test_gui_face_viewport_hidpi PROPERTIES LABELS gui TIMEOUT 
 # Labelling and review: clicks, box and brush on known geometry, labels round trip, the
 # example run's review grid and an override through save and reload.
 facemap_gui_test(test_gui_labelling_review SOURCES test_labelling_review.cpp
-                 LIBRARIES FaceMap::ui FaceMap::review FaceMap::plugin FaceMap::io)
+                 LIBRARIES FaceMap::ui FaceMap::review FaceMap::plugin FaceMap::io FaceMap::fec_io)
 add_dependencies(test_gui_labelling_review candide3 waters)

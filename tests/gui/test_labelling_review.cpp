@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "facemap/core/face_model.hpp"
+#include "facemap/fec/mapping_table_io.hpp"
 #include "facemap/io/documents.hpp"
 #include "facemap/pipeline/node_kinds.hpp"
 #include "facemap/pipeline/project.hpp"
@@ -20,6 +21,8 @@
 #include "facemap/review/review_data.hpp"
 #include "facemap/ui/face_viewport.hpp"
 #include "facemap/ui/labelling_widget.hpp"
+#include "facemap/ui/main_window.hpp"
+#include "facemap/ui/node_editor_model.hpp"
 #include "facemap/ui/review_widget.hpp"
 
 namespace {
@@ -298,6 +301,45 @@ class TestLabellingReview : public QObject {
         QCOMPARE(
             widget.comparisonTable()->item(0, 1)->text(),
             QString::number(widget.sources().mapping().table.regions[0].parts.fitness, 'f', 3));
+    }
+    // The studio: after a run the Review dock shows the example; a table edit becomes the
+    // Review node's override, re-runs it, and the next full run's Export writes it.
+    void theStudioReviewsTheRunAndExportsTheOverride() {
+        const fm::pipeline::NodeRegistry registry = fm::pipeline::standardNodeRegistry(plugins());
+        fm::ui::MainWindow window(registry);
+        window.setInteractive(false);
+        window.resize(1500, 950);
+        window.show();
+        QVERIFY(window.openProject(QString::fromStdString(
+            (fs::path(FACEMAP_RESOURCES) / "pipelines/candide3-to-waters.fmproj").string())));
+        const fm::pipeline::NodeId exportNode =
+            fm::review::findNodeOfKind(window.graph(), "export");
+        const fs::path out = fs::path(FACEMAP_BINARY_DIR) / "tests/review-studio-export";
+        fs::remove_all(out);
+        QVERIFY(window.model().setSetting(exportNode, "folder", out.string()));
+        QSignalSpy finished(&window, &fm::ui::MainWindow::runFinished);
+        window.runPipeline();
+        QVERIFY(finished.wait(120000));
+        QCOMPARE(finished.takeFirst().at(0).toBool(), true);
+        auto* review = window.findChild<fm::ui::ReviewWidget*>(QStringLiteral("review"));
+        QVERIFY(review != nullptr);
+        QCOMPARE(review->regionBox()->count(), 4);
+        const std::string label = review->sources().mapping().table.combined.at(1).source.label;
+        const std::string parameter = review->sources().mapping().table.targetParameters.at(0);
+
+        review->lookupTable()->item(1, 1)->setText(QString::fromStdString(parameter + "=0.25"));
+        QVERIFY(finished.wait(60000));  // the studio re-ran the Review node
+        QCOMPARE(review->lookupTable()->item(1, 2)->text(), QStringLiteral("override"));
+        window.runPipeline();
+        QVERIFY(finished.wait(120000));
+        const fm::fec::MappingTable exported = fm::fec::loadMappingTable(out / "mapping.json");
+        QCOMPARE(exported.combined.at(1).source.label, label);
+        QCOMPARE(exported.combined.at(1).target.size(), std::size_t{1});
+        QCOMPARE(exported.combined.at(1).target[0].second, 0.25);
+
+        auto* labelling = window.findChild<fm::ui::LabellingWidget*>(QStringLiteral("labelling"));
+        QVERIFY(labelling != nullptr);
+        QVERIFY(labelling->face() == nullptr);
     }
 };
 

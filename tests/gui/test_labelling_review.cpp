@@ -294,6 +294,13 @@ class TestLabellingReview : public QObject {
             marked += widget.lookupTable()->item(row, 2)->text() == QStringLiteral("override");
         }
         QCOMPARE(marked, 1);
+        for (int tab : {1, 2}) {  // the error colours and the lookup table, to look at
+            widget.tabs()->setCurrentIndex(tab);
+            QTest::qWait(100);
+            widget.grab().save(QString::fromStdString(
+                (fs::path(FACEMAP_BINARY_DIR) / ("tests/review-tab" + std::to_string(tab) + ".png"))
+                    .string()));
+        }
 
         // Two runs side by side: the reloaded run against the table of the first.
         widget.setComparison(table, QStringLiteral("first run"));

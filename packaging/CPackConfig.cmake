@@ -4,6 +4,11 @@ install(FILES ${CMAKE_SOURCE_DIR}/packaging/linux/org.facemap.Studio.desktop
         DESTINATION share/applications)
 install(FILES ${CMAKE_SOURCE_DIR}/packaging/linux/org.facemap.Studio.metainfo.xml
         DESTINATION share/metainfo)
+# The icon the .desktop entry names, and the .fmproj file type it opens.
+install(FILES ${CMAKE_SOURCE_DIR}/packaging/linux/org.facemap.Studio.svg
+        DESTINATION share/icons/hicolor/scalable/apps)
+install(FILES ${CMAKE_SOURCE_DIR}/packaging/linux/org.facemap.Studio.xml
+        DESTINATION share/mime/packages)
 
 set(CPACK_GENERATOR "DEB")
 set(CPACK_PACKAGE_NAME "facemap-studio")

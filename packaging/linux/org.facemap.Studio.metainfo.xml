@@ -19,5 +19,6 @@
   <launchable type="desktop-id">org.facemap.Studio.desktop</launchable>
   <categories><category>Graphics</category><category>Science</category></categories>
   <provides><binary>facemap-studio</binary><binary>facemap</binary></provides>
+  <content_rating type="oars-1.1"/>
   <releases><release version="0.1.0" date="2026-12-13"/></releases>
 </component>

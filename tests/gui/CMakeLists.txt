@@ -24,6 +24,13 @@ facemap_gui_test(test_gui_main_window SOURCES test_main_window.cpp toy_kinds.hpp
                  LIBRARIES FaceMap::ui FaceMap::io)
 facemap_gui_test(test_gui_studio SOURCES test_studio.cpp LIBRARIES FaceMap::io Qt6::Gui)
 add_dependencies(test_gui_studio facemap-studio candide3)
+foreach(plugin waters facemap_blendshape_rig)
+  if(TARGET ${plugin})
+    add_dependencies(test_gui_studio ${plugin})
+  endif()
+endforeach()
+# Both shipped examples run to the end in it (the ARKit one loads a 5,000-vertex head).
+set_tests_properties(test_gui_studio PROPERTIES TIMEOUT 600)
 target_compile_definitions(test_gui_studio PRIVATE
   FACEMAP_STUDIO="$<TARGET_FILE:facemap-studio>")
 
@@ -33,6 +40,15 @@ facemap_gui_test(test_gui_face_viewport SOURCES test_face_viewport.cpp
 add_test(NAME test_gui_face_viewport_hidpi COMMAND test_gui_face_viewport)
 set_tests_properties(test_gui_face_viewport_hidpi PROPERTIES LABELS gui TIMEOUT 180
                      ENVIRONMENT QT_SCALE_FACTOR=2)
+
+# The shipped examples with the real faces: run to a review, sliders, framing, coalescing.
+facemap_gui_test(test_gui_examples SOURCES test_examples.cpp
+                 LIBRARIES FaceMap::ui FaceMap::render FaceMap::plugin FaceMap::fec)
+foreach(plugin candide3 waters facemap_blendshape_rig)
+  if(TARGET ${plugin})
+    add_dependencies(test_gui_examples ${plugin})
+  endif()
+endforeach()
 
 # Labelling and review: clicks, box and brush on known geometry, labels round trip, the
 # example run's review grid and an override through save and reload.

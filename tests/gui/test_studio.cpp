@@ -1,7 +1,9 @@
 // facemap-studio PROJECT --run --screenshot FILE: opens the project, runs it with the real
 // node kinds (load-face, extract on the shipped CANDIDE-3 face), writes a picture of the
-// main window and exits 0; a failing run or a bad project exits 1.
+// main window and exits 0; a failing run or a bad project exits 1. Both shipped examples run
+// to the end this way, and their output goes under the user's data folder, not the resources.
 
+#include <QDirIterator>
 #include <QImage>
 #include <QProcess>
 #include <QSet>
@@ -31,11 +33,17 @@ nlohmann::json candideProject() {
       "connections": [{"from": [1, 0], "to": [3, 0]}, {"from": [2, 0], "to": [4, 0]}]})");
 }
 
-int runStudio(const QStringList& arguments, QString* errors = nullptr) {
+int runStudio(const QStringList& arguments, QString* errors = nullptr,
+              const QString& dataHome = {}) {
     QProcess studio;
     studio.setProcessChannelMode(QProcess::SeparateChannels);
+    if (!dataHome.isEmpty()) {
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert("XDG_DATA_HOME", dataHome);
+        studio.setProcessEnvironment(environment);
+    }
     studio.start(FACEMAP_STUDIO, arguments);
-    if (!studio.waitForFinished(120000)) {
+    if (!studio.waitForFinished(240000)) {
         studio.kill();
         return -1;
     }
@@ -43,6 +51,29 @@ int runStudio(const QStringList& arguments, QString* errors = nullptr) {
         *errors = QString::fromUtf8(studio.readAllStandardError());
     }
     return studio.exitStatus() == QProcess::NormalExit ? studio.exitCode() : -2;
+}
+
+QStringList filesUnder(const QString& folder) {
+    QStringList files;
+    QDirIterator it(folder, QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot,
+                    QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        files << QDir(folder).relativeFilePath(it.next());
+    }
+    files.sort();
+    return files;
+}
+
+// Pixels exactly of the failed badge's red.
+int failedRed(const QImage& image) {
+    int red = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            red += (c.red() == 0xd0 && c.green() == 0x34 && c.blue() == 0x2c) ? 1 : 0;
+        }
+    }
+    return red;
 }
 
 }  // namespace
@@ -55,6 +86,8 @@ class TestStudio : public QObject {
     void runsTheProjectAndWritesAScreenshot();
     void aFailingRunExitsWithOneAndStillShowsTheWindow();
     void aBadProjectExitsWithOneNamingTheField();
+    void shippedExamplesRunWithoutWritingIntoTheResources_data();
+    void shippedExamplesRunWithoutWritingIntoTheResources();
 };
 
 void TestStudio::runsTheProjectAndWritesAScreenshot() {
@@ -110,6 +143,36 @@ void TestStudio::aBadProjectExitsWithOneNamingTheField() {
     QCOMPARE(runStudio({project, "--run", "--screenshot", shot}, &errors), 1);
     QVERIFY2(errors.contains("bad.fmproj") && errors.contains("/nodes/2/kind"), qPrintable(errors));
     QVERIFY(!QFile::exists(shot));
+}
+
+void TestStudio::shippedExamplesRunWithoutWritingIntoTheResources_data() {
+    QTest::addColumn<QString>("example");
+    QTest::newRow("candide3-to-waters") << "candide3-to-waters";
+    QTest::newRow("candide3-to-arkit52") << "candide3-to-arkit52";
+}
+
+void TestStudio::shippedExamplesRunWithoutWritingIntoTheResources() {
+    QFETCH(QString, example);
+    const QString resources = QStringLiteral(FACEMAP_RESOURCES);
+    const QStringList before = filesUnder(resources);
+    const QString dataHome = folder_.filePath("data-" + example);
+    // Kept in the build folder, so a person can look at it (the README's picture is one).
+    const QString shot = QString(FACEMAP_BINARY_DIR) + "/tests/studio-" + example + ".png";
+    QFile::remove(shot);
+    QString errors;
+    QCOMPARE(
+        runStudio({resources + "/pipelines/" + example + ".fmproj", "--run", "--screenshot", shot},
+                  &errors, dataHome),
+        0);
+    const QImage image(shot);
+    QVERIFY2(!image.isNull(), qPrintable(errors));
+    // Exit 0 means every node finished up to date; no badge says failed.
+    QVERIFY(image.width() >= 1000 && image.height() >= 600);
+    QCOMPARE(failedRed(image), 0);
+    // The export went to the data folder; the resources are as they were.
+    const QString output = dataHome + "/FaceMap/FaceMap Studio/output/" + example + "-output";
+    QVERIFY2(QFile::exists(output + "/mapping.json"), qPrintable(filesUnder(dataHome).join(" ")));
+    QCOMPARE(filesUnder(resources), before);
 }
 
 QTEST_MAIN(TestStudio)

@@ -308,12 +308,23 @@ void Graph::setSettings(NodeId id, const nlohmann::json& settings) {
     notify(&GraphObserver::nodeChanged, id);
 }
 
-void Graph::setTitle(NodeId id, const std::string& title) { mutableNode(id).title = title; }
+void Graph::setTitle(NodeId id, const std::string& title) {
+    Node& n = mutableNode(id);
+    if (n.title == title) {
+        return;
+    }
+    n.title = title;
+    notify(&GraphObserver::nodeRenamed, id);
+}
 
 void Graph::moveNode(NodeId id, double x, double y) {
     Node& n = mutableNode(id);
+    if (n.x == x && n.y == y) {
+        return;
+    }
     n.x = x;
     n.y = y;
+    notify(&GraphObserver::nodeMoved, id);
 }
 
 std::vector<NodeId> Graph::topologicalOrder() const {

@@ -44,6 +44,34 @@ void setDefaultSurfaceFormat() {
     QSurfaceFormat::setDefaultFormat(viewportSurfaceFormat());
 }
 
+Eigen::AlignedBox3d headFraming(const Mesh& mesh, const RegionSet* regions) {
+    Eigen::AlignedBox3d labelled;
+    if (regions != nullptr) {
+        for (const Region& region : regions->regions) {
+            for (int vertex : region.vertices) {
+                if (vertex >= 0 && vertex < mesh.vertexCount()) {
+                    labelled.extend(mesh.vertices.row(vertex).transpose());
+                }
+            }
+        }
+    }
+    if (labelled.isEmpty()) {
+        return {};
+    }
+    // The labelled regions run from the chin to the brows and between the outer eye corners;
+    // a head reaches about half as high again above them (the forehead) and is wider (cheeks,
+    // ears). Cut to the mesh, so a face that is only a face (CANDIDE-3, Waters) shows whole.
+    const Eigen::Vector3d size = labelled.sizes();
+    Eigen::AlignedBox3d head = labelled;
+    head.min() -= Eigen::Vector3d(0.3 * size.x(), 0.2 * size.y(), size.z());
+    head.max() += Eigen::Vector3d(0.3 * size.x(), 0.6 * size.y(), size.z());
+    Eigen::AlignedBox3d whole;
+    for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
+        whole.extend(mesh.vertices.row(v).transpose());
+    }
+    return head.intersection(whole);
+}
+
 namespace {
 
 Qt::CursorShape qtCursor(int vtkShape) {
@@ -90,6 +118,7 @@ struct FaceViewport::Impl {
     bool leftPressed = false;
     QPointF pressPosition;
     double travelled = 0.0;
+    Eigen::AlignedBox3d framing;  // empty: the whole mesh
 
     explicit Impl(FaceViewport* owner) : widget(owner) {
         window->SetMultiSamples(0);
@@ -157,7 +186,12 @@ struct FaceViewport::Impl {
     void resetCameraIfSized() {
         const int* size = window->GetSize();
         if (size[0] > 0 && size[1] > 0) {
-            scene.resetCamera(static_cast<double>(size[0]) / size[1]);
+            const double aspect = static_cast<double>(size[0]) / size[1];
+            if (framing.isEmpty()) {
+                scene.resetCamera(aspect);
+            } else {
+                scene.frame(framing, aspect);
+            }
             cameraResetPending = false;
         } else {
             cameraResetPending = true;
@@ -263,6 +297,7 @@ void FaceViewport::setMesh(const Mesh& mesh) {
 
 void FaceViewport::setMesh(const Positions& positions, const std::vector<Triangle>& triangles) {
     impl_->scene.setMesh(positions, triangles);
+    impl_->framing.setEmpty();
     impl_->resetCameraIfSized();
     requestRender();
 }
@@ -296,6 +331,11 @@ render::FaceScene& FaceViewport::scene() {
 void FaceViewport::requestRender() {
     impl_->renderPending = true;
     update();
+}
+
+void FaceViewport::setFraming(const Eigen::AlignedBox3d& box) {
+    impl_->framing = box;
+    resetView();
 }
 
 void FaceViewport::resetView() {

@@ -1,5 +1,6 @@
 #include "facemap/ui/main_window.hpp"
 
+#include <unistd.h>
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -10,6 +11,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -31,11 +33,10 @@
 
 #include "facemap/core/error.hpp"
 #include "facemap/core/face_model.hpp"
-#include "facemap/io/json_document.hpp"
 #include "facemap/pipeline/node_kinds.hpp"
 #include "facemap/pipeline/project.hpp"
+#include "facemap/ui/face_parameters_panel.hpp"
 #include "facemap/ui/face_viewport.hpp"
-#include "facemap/ui/review_docks.hpp"
 #include "facemap/ui/fitness_plot.hpp"
 #include "facemap/ui/node_editor_model.hpp"
 #include "facemap/ui/node_editor_scene.hpp"
@@ -43,6 +44,7 @@
 #include "facemap/ui/node_palette.hpp"
 #include "facemap/ui/pipeline_runner.hpp"
 #include "facemap/ui/properties_panel.hpp"
+#include "facemap/ui/review_docks.hpp"
 
 namespace fm::ui {
 
@@ -66,6 +68,11 @@ bool processAlive(qint64 pid) {
 
 QString displayName(const QString& path) {
     return path.isEmpty() ? QObject::tr("Untitled") : QFileInfo(path).fileName();
+}
+
+// Whether this process may create files in `folder` (a read-only mount counts as not).
+bool writableFolder(const QString& folder) {
+    return ::access(QFile::encodeName(folder).constData(), W_OK | X_OK) == 0;
 }
 
 }  // namespace
@@ -96,6 +103,11 @@ MainWindow::MainWindow(const pipeline::NodeRegistry& registry, QWidget* parent)
     connect(runner_, &PipelineRunner::nodeStatusChanged, this,
             [this](int node, const pipeline::NodeStatus& status) {
                 scene_->setNodeStatus(node, status);
+                const pipeline::Node* loaded = graph_->node(node);
+                if (status.state == NodeState::UpToDate && loaded != nullptr &&
+                    loaded->kind == pipeline::loadFaceKindId) {
+                    showFaces();  // the faces appear while the rest of the pipeline runs
+                }
                 if (status.state == NodeState::Failed && runner_->isRunning()) {
                     ++failedNodes_;
                     const pipeline::Node* n = graph_->node(node);
@@ -284,8 +296,10 @@ void MainWindow::createDocks() {
 
     // Source and target faces side by side (the thesis's review layout).
     auto* faces = new QWidget(this);
-    auto* facesLayout = new QHBoxLayout(faces);
-    facesLayout->setContentsMargins(2, 2, 2, 2);
+    auto* facesColumns = new QVBoxLayout(faces);
+    facesColumns->setContentsMargins(2, 2, 2, 2);
+    auto* facesLayout = new QHBoxLayout;
+    facesColumns->addLayout(facesLayout, 1);
     const auto column = [faces, facesLayout](QLabel*& caption, FaceViewport*& viewport,
                                              const QString& text, const QString& name) {
         auto* box = new QVBoxLayout;
@@ -305,8 +319,56 @@ void MainWindow::createDocks() {
            QStringLiteral("sourceViewport"));
     column(targetCaption_, targetViewport_, tr("Target: shown after a run"),
            QStringLiteral("targetViewport"));
+    // Both views at once; in a viewport R and W do the same for that one alone.
+    auto* viewControls = new QHBoxLayout;
+    auto* resetViews = new QPushButton(tr("Reset Views"), faces);
+    resetViews->setToolTip(tr("Front view of both faces (R in a viewport: that one)"));
+    auto* wireframe = new QCheckBox(tr("Wireframe"), faces);
+    wireframe->setObjectName(QStringLiteral("wireframe"));
+    wireframe->setToolTip(tr("Triangle edges only (W in a viewport: that one)"));
+    auto* hint = new QLabel(tr("Drag: orbit · Shift: pan · Wheel: zoom"), faces);
+    hint->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    hint->setEnabled(false);  // greyed: a hint, not a control
+    viewControls->addWidget(resetViews);
+    viewControls->addWidget(wireframe);
+    viewControls->addWidget(hint, 1);
+    facesColumns->addLayout(viewControls);
+    connect(resetViews, &QPushButton::clicked, this, [this] {
+        sourceViewport_->resetView();
+        targetViewport_->resetView();
+    });
+    connect(wireframe, &QCheckBox::toggled, this, [this](bool on) {
+        sourceViewport_->setWireframe(on);
+        targetViewport_->setWireframe(on);
+    });
+    for (FaceViewport* viewport : {sourceViewport_, targetViewport_}) {
+        connect(viewport, &FaceViewport::wireframeChanged, wireframe, [this, wireframe] {
+            const QSignalBlocker blocker(wireframe);
+            wireframe->setChecked(sourceViewport_->wireframe() && targetViewport_->wireframe());
+        });
+        viewport->installEventFilter(this);  // a click picks the face the sliders drive
+    }
     QDockWidget* facesDock =
         dock(tr("Faces"), QStringLiteral("facesDock"), faces, Qt::RightDockWidgetArea);
+
+    parametersPanel_ = new FaceParametersPanel(this);
+    parametersPanel_->setObjectName(QStringLiteral("faceParameters"));
+    QDockWidget* parametersDock = dock(tr("Face Parameters"), QStringLiteral("parametersDock"),
+                                       parametersPanel_, Qt::RightDockWidgetArea);
+    splitDockWidget(facesDock, parametersDock, Qt::Vertical);
+    connect(
+        parametersPanel_, &FaceParametersPanel::deformed, this,
+        [this](int face, const Positions& positions) {
+            if (face < 0 || face >= std::ssize(sliderViewports_)) {
+                return;
+            }
+            try {
+                sliderViewports_[static_cast<std::size_t>(face)]->setPositions(positions);
+            } catch (const std::exception& error) {
+                log_->appendPlainText(
+                    tr("Cannot show the deformed face: %1").arg(QString::fromUtf8(error.what())));
+            }
+        });
 
     // Training: the live plot and its controls.
     auto* training = new QWidget(this);
@@ -352,6 +414,7 @@ void MainWindow::createDocks() {
     trainingDock->raise();
     resizeDocks({paletteDock, propertiesDock}, {250, 450}, Qt::Vertical);
     resizeDocks({paletteDock, facesDock}, {210, 400}, Qt::Horizontal);
+    resizeDocks({facesDock, parametersDock}, {430, 330}, Qt::Vertical);
     resizeDocks({trainingDock}, {240}, Qt::Vertical);
 }
 
@@ -462,6 +525,7 @@ void MainWindow::newProject() {
     model_->clear();
     recoveredChanges_ = false;
     clearTraining();
+    clearFaces();
     setCurrentFile({});
     view_->fitToView();
     statusBar()->showMessage(tr("New project"), 4000);
@@ -473,9 +537,7 @@ bool MainWindow::openProject(const QString& path) {
         return false;
     }
     try {
-        const nlohmann::json document = io::readJsonDocument(
-            std::filesystem::path(path.toStdString()), pipeline::kProjectDocument);
-        model_->load(document, path.toStdString());
+        model_->loadFile(path.toStdString());
     } catch (const std::exception& error) {
         // fm::Error already names the file and the field; anything else gets the file.
         const QString what = QString::fromUtf8(error.what());
@@ -486,6 +548,7 @@ bool MainWindow::openProject(const QString& path) {
     recoveredChanges_ = false;
     model_->undoStack()->setClean();
     clearTraining();
+    clearFaces();
     setCurrentFile(path);
     if (interactive_) {
         addRecentFile(path);
@@ -548,13 +611,12 @@ void MainWindow::autosave() {
         QFile::remove(path);
         return;
     }
-    nlohmann::json body = graph_->toJson();
-    body["recoveryOf"] = currentFile_.toStdString();
-    body["savedAt"] = QDateTime::currentDateTime().toString(Qt::ISODate).toStdString();
+    const nlohmann::json annotations = {
+        {"recoveryOf", currentFile_.toStdString()},
+        {"savedAt", QDateTime::currentDateTime().toString(Qt::ISODate).toStdString()}};
     try {
         QDir().mkpath(recoveryDirectory());
-        io::writeJsonDocument(std::filesystem::path(path.toStdString()), pipeline::kProjectDocument,
-                              std::move(body));
+        pipeline::saveProject(std::filesystem::path(path.toStdString()), *graph_, annotations);
     } catch (const std::exception& error) {
         // Autosave runs from a timer: tell the log, never interrupt with a dialog.
         log_->appendPlainText(tr("Autosave failed: %1").arg(QString::fromUtf8(error.what())));
@@ -583,10 +645,12 @@ bool MainWindow::offerRecovery() {
         QString original;
         QString savedAt;
         try {
-            const nlohmann::json document = io::readJsonDocument(
-                std::filesystem::path(path.toStdString()), pipeline::kProjectDocument);
-            original = QString::fromStdString(document.value("recoveryOf", ""));
-            savedAt = QString::fromStdString(document.value("savedAt", ""));
+            // Read into a scratch graph: a recovery file that does not load is not offered.
+            pipeline::Graph scratch(graph_->registry());
+            const nlohmann::json annotations =
+                pipeline::loadProject(std::filesystem::path(path.toStdString()), scratch);
+            original = QString::fromStdString(annotations.value("recoveryOf", ""));
+            savedAt = QString::fromStdString(annotations.value("savedAt", ""));
         } catch (const std::exception& error) {
             log_->appendPlainText(tr("Ignoring an unreadable recovery file: %1")
                                       .arg(QString::fromUtf8(error.what())));
@@ -618,15 +682,15 @@ bool MainWindow::offerRecovery() {
 bool MainWindow::recoverFrom(const QString& recoveryPath) {
     QString original;
     try {
-        const nlohmann::json document = io::readJsonDocument(
-            std::filesystem::path(recoveryPath.toStdString()), pipeline::kProjectDocument);
-        model_->load(document, recoveryPath.toStdString());
-        original = QString::fromStdString(document.value("recoveryOf", ""));
+        const nlohmann::json annotations = model_->loadFile(recoveryPath.toStdString());
+        original = QString::fromStdString(annotations.value("recoveryOf", ""));
     } catch (const std::exception& error) {
         reportError(tr("Cannot Recover"), QString::fromUtf8(error.what()));
         return false;
     }
     recoveredChanges_ = true;
+    clearTraining();
+    clearFaces();
     setCurrentFile(original);
     QFile::remove(recoveryPath);
     autosave();  // this process's own recovery file takes over
@@ -637,12 +701,25 @@ bool MainWindow::recoverFrom(const QString& recoveryPath) {
 }
 
 QString MainWindow::outputDirectory() const {
+    // Next to the project, where a user looks for it; but a shipped example lives among the
+    // resources (the source tree, or a read-only /usr/share when installed), which a run must
+    // not write into: its output goes under the application's data folder instead.
+    const QString appData =
+        QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/output";
     if (currentFile_.isEmpty()) {
-        return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
-               QStringLiteral("/output");
+        return appData + "/untitled";
     }
-    const QFileInfo info(currentFile_);
-    return info.absolutePath() + "/" + info.completeBaseName() + "-output";
+    const QFileInfo project(currentFile_);
+    const QString name = project.completeBaseName() + "-output";
+    const QString folder = QFileInfo(project.absolutePath()).canonicalFilePath();
+    const QString resources =
+        QFileInfo(QString::fromStdString(resources_.string())).canonicalFilePath();
+    const bool shipped = !resources_.empty() && !resources.isEmpty() &&
+                         (folder == resources || folder.startsWith(resources + "/"));
+    if (!folder.isEmpty() && !shipped && writableFolder(folder)) {
+        return folder + "/" + name;
+    }
+    return appData + "/" + name;
 }
 
 void MainWindow::runPipeline() {
@@ -677,8 +754,9 @@ void MainWindow::startRun(const std::vector<pipeline::NodeId>& targets) {
         return;
     }
     runState_->setText(tr("Running"));
-    statusBar()->showMessage(tr("Running the pipeline..."));
-    log_->appendPlainText(tr("Run started"));
+    const QString output = QDir::toNativeSeparators(outputDirectory());
+    statusBar()->showMessage(tr("Running the pipeline; output in %1").arg(output));
+    log_->appendPlainText(tr("Run started; output in %1").arg(output));
     updateRunActions();
 }
 
@@ -693,7 +771,8 @@ void MainWindow::onRunFinished(bool ok) {
     updateRunActions();
     QString message;
     if (ok) {
-        message = tr("Pipeline finished");
+        message =
+            tr("Pipeline finished; output in %1").arg(QDir::toNativeSeparators(outputDirectory()));
     } else if (failedNodes_ > 0) {
         message = tr("Pipeline stopped: %n node(s) failed", nullptr, failedNodes_);
     } else {
@@ -708,7 +787,7 @@ void MainWindow::onRunFinished(bool ok) {
 
 void MainWindow::showFaces() {
     // The first face-loading node (by id) is the source, the second the target.
-    std::vector<std::pair<int, pipeline::PortValue>> faces;
+    std::vector<pipeline::PortValue> faces;
     for (int id : graph_->nodeIds()) {
         if (graph_->node(id)->kind != pipeline::loadFaceKindId) {
             continue;
@@ -719,32 +798,70 @@ void MainWindow::showFaces() {
                 continue;
             }
             if (auto value = runner_->evaluator().output(id, port)) {
-                faces.emplace_back(id, *value);
+                faces.push_back(*value);
             }
         }
     }
-    const auto show = [this](FaceViewport* viewport, QLabel* caption, const QString& role,
-                             const std::pair<int, pipeline::PortValue>& face) {
+    std::vector<FaceParametersPanel::Face> sliderFaces;
+    sliderViewports_.clear();
+    const auto show = [this, &sliderFaces](int slot, FaceViewport* viewport, QLabel* caption,
+                                           const QString& role, const pipeline::PortValue& face) {
         try {
-            const FaceModel& model = pipeline::faceModelOf(face.second);
+            const FaceModel& model = pipeline::faceModelOf(face);
+            const QString name =
+                QString::fromStdString(model.title.empty() ? model.name : model.title);
+            if (shownFaces_[slot] == face.data) {
+                sliderFaces.push_back({role + ": " + name, face.data, &model});
+                sliderViewports_.push_back(viewport);
+                return;  // the same face: keep the view and what the sliders did to it
+            }
+            const RegionSet* regions = pipeline::faceRegionsOf(face);
             viewport->setMesh(model.neutral);
-            if (const RegionSet* regions = pipeline::faceRegionsOf(face.second)) {
+            if (regions != nullptr) {
                 viewport->setRegionColours(*regions);
             }
-            caption->setText(QStringLiteral("%1: %2 (%3 vertices)")
-                                 .arg(role, QString::fromStdString(
-                                                model.title.empty() ? model.name : model.title))
-                                 .arg(model.vertexCount()));
+            viewport->setFraming(headFraming(model.neutral, regions));
+            shownFaces_[slot] = face.data;
+            caption->setText(
+                QStringLiteral("%1: %2 (%3 vertices)").arg(role, name).arg(model.vertexCount()));
+            sliderFaces.push_back({role + ": " + name, face.data, &model});
+            sliderViewports_.push_back(viewport);
         } catch (const std::exception& error) {
             caption->setText(role + ": " + QString::fromUtf8(error.what()));
         }
     };
     if (!faces.empty()) {
-        show(sourceViewport_, sourceCaption_, tr("Source"), faces[0]);
+        show(0, sourceViewport_, sourceCaption_, tr("Source"), faces[0]);
     }
     if (faces.size() > 1) {
-        show(targetViewport_, targetCaption_, tr("Target"), faces[1]);
+        show(1, targetViewport_, targetCaption_, tr("Target"), faces[1]);
     }
+    parametersPanel_->setFaces(std::move(sliderFaces));
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::FocusIn) {
+        for (int face = 0; face < std::ssize(sliderViewports_); ++face) {
+            if (watched == sliderViewports_[static_cast<std::size_t>(face)]) {
+                parametersPanel_->setCurrentFace(face);
+            }
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::clearFaces() {
+    // A new project: its faces appear when it runs; until then none of the old ones.
+    for (auto& shown : shownFaces_) {
+        shown.reset();
+    }
+    sliderViewports_.clear();
+    parametersPanel_->setFaces({});
+    for (FaceViewport* viewport : {sourceViewport_, targetViewport_}) {
+        viewport->setMesh(Positions(0, 3), {});
+    }
+    sourceCaption_->setText(tr("Source: shown after a run"));
+    targetCaption_->setText(tr("Target: shown after a run"));
 }
 
 QStringList MainWindow::trainingSeries() const {

@@ -36,9 +36,8 @@ NodeId recreate(NodeEditorModel& model, const NodeSnapshot& snapshot) {
     const NodeId id =
         graph.addNode(snapshot.kind, snapshot.position.x(), snapshot.position.y(), snapshot.id);
     graph.setSettings(id, snapshot.settings);
-    if (!snapshot.title.empty() && graph.node(id)->title != snapshot.title) {
+    if (!snapshot.title.empty()) {
         graph.setTitle(id, snapshot.title);
-        model.announceRenamed(id);
     }
     return id;
 }
@@ -141,7 +140,6 @@ MoveNodesCommand::MoveNodesCommand(NodeEditorModel& model, std::map<NodeId, QPoi
 void MoveNodesCommand::apply(const std::map<NodeId, QPointF>& positions) {
     for (const auto& [id, position] : positions) {
         model_.graph().moveNode(id, position.x(), position.y());
-        model_.announceMoved(id);
     }
 }
 
@@ -180,12 +178,10 @@ SetTitleCommand::SetTitleCommand(NodeEditorModel& model, NodeId id, std::string 
 
 void SetTitleCommand::redo() {
     model_.graph().setTitle(id_, after_);
-    model_.announceRenamed(id_);
 }
 
 void SetTitleCommand::undo() {
     model_.graph().setTitle(id_, before_);
-    model_.announceRenamed(id_);
 }
 
 }  // namespace fm::ui

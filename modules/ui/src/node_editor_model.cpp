@@ -4,6 +4,7 @@
 #include <set>
 
 #include "facemap/core/error.hpp"
+#include "facemap/pipeline/project.hpp"
 #include "node_editor_commands.hpp"
 
 namespace fm::ui {
@@ -27,6 +28,16 @@ NodeEditorModel::NodeEditorModel(Graph& graph, QObject* parent)
     observer.nodeChanged = [this](NodeId id) {
         if (!loading_) {
             emit nodeSettingsChanged(id);
+        }
+    };
+    observer.nodeMoved = [this](NodeId id) {
+        if (!loading_) {
+            emit nodeMoved(id);
+        }
+    };
+    observer.nodeRenamed = [this](NodeId id) {
+        if (!loading_) {
+            emit nodeRenamed(id);
         }
     };
     observer.connected = [this](const Connection& c) {
@@ -245,6 +256,21 @@ void NodeEditorModel::load(const nlohmann::json& project, const std::string& ori
     loading_ = false;
     undoStack_->clear();
     emit reset();
+}
+
+nlohmann::json NodeEditorModel::loadFile(const std::string& path) {
+    nlohmann::json annotations;
+    loading_ = true;
+    try {
+        annotations = pipeline::loadProject(path, graph_);  // the graph is unchanged on error
+    } catch (...) {
+        loading_ = false;
+        throw;
+    }
+    loading_ = false;
+    undoStack_->clear();
+    emit reset();
+    return annotations;
 }
 
 void NodeEditorModel::clear() {

@@ -2,11 +2,15 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <thread>
+#include <unistd.h>
 
 #include "facemap/core/error.hpp"
 #include "facemap/pipeline/evaluator.hpp"
 #include "facemap/pipeline/graph.hpp"
+#include "facemap/pipeline/project.hpp"
 
 namespace fm::pipeline {
 namespace {
@@ -238,6 +242,94 @@ TEST(ProjectJson, ErrorsNameTheFieldOfTheBadEntry) {
     expectField(nlohmann::json::parse(R"({"nodes": [{"id": 1, "kind": "number",
                                           "settings": {"value": "x"}}]})"),
                 "/nodes/0");
+}
+
+TEST(Graph, MovesAndRenamesTellObserversWithoutMakingOutputsStale) {
+    const NodeRegistry registry = makeRegistry();
+    Graph graph(registry);
+    const NodeId x = graph.addNode("number", 0, 0);
+    std::vector<NodeId> moved;
+    std::vector<NodeId> renamed;
+    int changed = 0;
+    GraphObserver observer;
+    observer.nodeMoved = [&](NodeId id) { moved.push_back(id); };
+    observer.nodeRenamed = [&](NodeId id) { renamed.push_back(id); };
+    observer.nodeChanged = [&](NodeId) { ++changed; };
+    const int handle = graph.addObserver(observer);
+    Evaluator evaluator(graph);
+    ASSERT_TRUE(evaluator.run());
+
+    graph.moveNode(x, 40, 50);
+    graph.moveNode(x, 40, 50);  // no change: no notice
+    graph.setTitle(x, "Seven");
+    graph.setTitle(x, "Seven");
+    EXPECT_EQ(moved, std::vector<NodeId>{x});
+    EXPECT_EQ(renamed, std::vector<NodeId>{x});
+    EXPECT_EQ(changed, 0);
+    EXPECT_EQ(graph.node(x)->x, 40);
+    EXPECT_EQ(graph.node(x)->title, "Seven");
+    // How a node is shown is not what it computes: the cached output stays.
+    EXPECT_EQ(evaluator.status(x).state, NodeState::UpToDate);
+    ASSERT_TRUE(evaluator.run());
+    EXPECT_EQ(evaluator.computeCount(x), 1);
+
+    graph.removeObserver(handle);
+    graph.moveNode(x, 1, 2);
+    EXPECT_EQ(moved.size(), 1U);
+}
+
+class ProjectFile : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        folder_ = std::filesystem::temp_directory_path() /
+                  ("facemap-project-test-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(folder_);
+    }
+    void TearDown() override { std::filesystem::remove_all(folder_); }
+    std::filesystem::path folder_;
+};
+
+TEST_F(ProjectFile, SavesAndLoadsThePipelineAndItsAnnotations) {
+    const NodeRegistry registry = makeRegistry();
+    Graph graph(registry);
+    const NodeId x = graph.addNode("number", 10, 20);
+    const NodeId sum = graph.addNode("add", 200, 20);
+    graph.setSetting(x, "value", -3.25);
+    graph.connect({x, 0, sum, 0});
+    const auto path = folder_ / "p.fmproj";
+    saveProject(path, graph, {{"recoveryOf", "/home/a/b.fmproj"}});
+
+    Graph loaded(registry);
+    const nlohmann::json annotations = loadProject(path, loaded);
+    EXPECT_EQ(loaded.toJson(), graph.toJson());
+    EXPECT_EQ(annotations, (nlohmann::json{{"recoveryOf", "/home/a/b.fmproj"}}));
+    // Without annotations there are none to read back.
+    saveProject(path, graph);
+    EXPECT_EQ(loadProject(path, loaded), nlohmann::json::object());
+    EXPECT_EQ(loaded.node(x)->settings["value"], -3.25);
+}
+
+TEST_F(ProjectFile, ABadFileNamesTheFieldAndLeavesTheGraphAsItWas) {
+    const NodeRegistry registry = makeRegistry();
+    Graph graph(registry);
+    const NodeId x = graph.addNode("number", 1, 2);
+    graph.setSetting(x, "value", 4.0);
+    const nlohmann::json before = graph.toJson();
+    const auto path = folder_ / "bad.fmproj";
+    {
+        std::ofstream out(path);
+        out << R"({"format": "facemap.project", "version": 1,
+                   "nodes": [{"id": 1, "kind": "number"}, {"id": 2, "kind": "warp-drive"}]})";
+    }
+    try {
+        loadProject(path, graph);
+        FAIL() << "a node of an unknown kind loaded";
+    } catch (const Error& error) {
+        EXPECT_EQ(error.where().file, path.string());
+        EXPECT_EQ(error.where().field, "/nodes/1/kind") << error.what();
+    }
+    EXPECT_EQ(graph.toJson(), before);
+    EXPECT_THROW(saveProject(path, graph, nlohmann::json::array()), Error);
 }
 
 }  // namespace

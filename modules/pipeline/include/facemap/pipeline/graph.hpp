@@ -113,9 +113,11 @@ struct Connection {
     friend bool operator==(const Connection&, const Connection&) = default;
 };
 
-// Observers hear of every structural change so views and caches can follow.
+// Observers hear of every change so views and caches can follow. nodeChanged is a change
+// of settings (outputs go stale); moves and renames only change how the node is shown.
 struct GraphObserver {
     std::function<void(NodeId)> nodeAdded, nodeRemoved, nodeChanged;
+    std::function<void(NodeId)> nodeMoved, nodeRenamed;
     std::function<void(const Connection&)> connected, disconnected;
 };
 
@@ -142,6 +144,7 @@ public:
     // Validates against the kind's setting specs; throws fm::Error naming the setting.
     void setSetting(NodeId id, const std::string& key, const nlohmann::json& value);
     void setSettings(NodeId id, const nlohmann::json& settings);
+    // Both notify only when something changed.
     void setTitle(NodeId id, const std::string& title);
     void moveNode(NodeId id, double x, double y);
 

@@ -5,6 +5,7 @@
 // (ctrl+left drag); R resets the view, W toggles wireframe; a click without a drag picks a
 // vertex. VTK stays behind a pimpl.
 
+#include <Eigen/Geometry>
 #include <QOpenGLWidget>
 #include <QPointF>
 #include <QSurfaceFormat>
@@ -25,6 +26,10 @@ namespace fm::ui {
 [[nodiscard]] QSurfaceFormat viewportSurfaceFormat();
 // Makes viewportSurfaceFormat() the default. Call in main() before constructing QApplication.
 void setDefaultSurfaceFormat();
+
+// What a viewport should frame for a face: the head, not the shoulders some faces come with
+// (the ARKit head), found from its labelled regions; empty (the whole mesh) without labels.
+[[nodiscard]] Eigen::AlignedBox3d headFraming(const Mesh& mesh, const RegionSet* regions);
 
 class FaceViewport : public QOpenGLWidget {
     Q_OBJECT
@@ -48,6 +53,9 @@ class FaceViewport : public QOpenGLWidget {
     [[nodiscard]] render::FaceScene& scene();
     void requestRender();
 
+    // What resetView() frames: this box (e.g. the head of a face that comes with shoulders),
+    // or the whole mesh when empty. setMesh() goes back to the whole mesh.
+    void setFraming(const Eigen::AlignedBox3d& box);
     void resetView();
     void setWireframe(bool wireframe);
     [[nodiscard]] bool wireframe() const;

@@ -25,6 +25,7 @@ class QTimer;
 
 namespace fm::ui {
 
+class FaceParametersPanel;
 class FaceViewport;
 class FitnessPlot;
 class NodeEditorModel;
@@ -68,6 +69,10 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] PipelineRunner* runner() const { return runner_; }
     [[nodiscard]] FaceViewport* sourceViewport() const { return sourceViewport_; }
     [[nodiscard]] FaceViewport* targetViewport() const { return targetViewport_; }
+    [[nodiscard]] FaceParametersPanel* parametersPanel() const { return parametersPanel_; }
+    // Where a run writes: next to the project when that folder is writable and not among the
+    // shipped resources, else under the application's data folder (see the .cpp).
+    [[nodiscard]] QString outputDirectory() const;
     [[nodiscard]] QAction* runAction() const { return run_; }
     // The training runs seen (one per trained region) and the one the plot shows.
     [[nodiscard]] QStringList trainingSeries() const;
@@ -114,10 +119,11 @@ class MainWindow : public QMainWindow {
     void startRun(const std::vector<pipeline::NodeId>& targets);
     void onRunFinished(bool ok);
     void showFaces();
+    void clearFaces();
     void onNodeEvent(int node, const QString& topic, const nlohmann::json& data);
     void clearTraining();
-    [[nodiscard]] QString outputDirectory() const;
     [[nodiscard]] QString provenanceHtml() const;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
     std::unique_ptr<pipeline::Graph> graph_;
     NodeEditorModel* model_ = nullptr;
@@ -129,6 +135,10 @@ class MainWindow : public QMainWindow {
     PipelineRunner* runner_ = nullptr;
     FaceViewport* sourceViewport_ = nullptr;
     FaceViewport* targetViewport_ = nullptr;
+    FaceParametersPanel* parametersPanel_ = nullptr;
+    // The Load face outputs shown (source, target): a face is set again only when it changed.
+    std::shared_ptr<const void> shownFaces_[2];
+    std::vector<FaceViewport*> sliderViewports_;  // per face of the parameter panel
     QLabel* sourceCaption_ = nullptr;
     QLabel* targetCaption_ = nullptr;
     QPlainTextEdit* log_ = nullptr;

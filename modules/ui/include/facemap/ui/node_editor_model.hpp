@@ -1,7 +1,7 @@
 #pragma once
 // Every edit of a pipeline graph, undoable. The graph (fm::pipeline::Graph) stays the model:
 // each edit is a QUndoCommand that calls the graph; views follow through the signals here,
-// which also cover what the graph does not announce itself (moves, renames, reloads).
+// relayed from the graph's observers (and reset() when a project replaces the graph).
 
 #include <QObject>
 #include <QPointF>
@@ -52,11 +52,10 @@ class NodeEditorModel : public QObject {
     // Replaces the whole graph (a project was opened). Throws fm::Error naming `origin`
     // and the field; on error the graph is unchanged. Clears the undo history.
     void load(const nlohmann::json& project, const std::string& origin);
+    // The same from a project file, through fm::pipeline::loadProject; returns the
+    // annotations saved with it.
+    nlohmann::json loadFile(const std::string& path);
     void clear();
-
-    // For undo commands: run an edit and announce it. Not for other callers.
-    void announceMoved(NodeId id) { emit nodeMoved(id); }
-    void announceRenamed(NodeId id) { emit nodeRenamed(id); }
 
   signals:
     void nodeAdded(int id);

@@ -6,3 +6,6 @@ facemap_library(facemap_pipeline
   PUBLIC FaceMap::core FaceMap::io FaceMap::fec FaceMap::training nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE FaceMap::plugin FaceMap::fec_io)
 add_library(FaceMap::pipeline ALIAS facemap_pipeline)
+# The Retarget clip node (issue 8).
+target_sources(facemap_pipeline PRIVATE src/retarget_node_kinds.cpp)
+target_link_libraries(facemap_pipeline PRIVATE FaceMap::retarget)

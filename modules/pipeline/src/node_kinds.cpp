@@ -106,6 +106,7 @@ NodeRegistry standardNodeRegistry(std::shared_ptr<const PluginManager> plugins) 
     registry.add(loadFaceKind(plugins));
     registry.add(extractKind());
     addMappingNodeKinds(registry);
+    addRetargetNodeKinds(registry);
     addRobotNodeKinds(registry, [plugins] { return plugins ? plugins : defaultPlugins(); });
     return registry;
 }

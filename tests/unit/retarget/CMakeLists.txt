@@ -7,3 +7,6 @@ add_dependencies(test_retarget_faces candide3 waters)
 facemap_test(test_retarget_selection SOURCES test_selection.cpp
   LIBRARIES FaceMap::retarget FaceMap::plugin)
 add_dependencies(test_retarget_selection candide3 waters)
+facemap_test(test_retarget_node SOURCES test_retarget_node.cpp
+  LIBRARIES FaceMap::retarget FaceMap::pipeline FaceMap::plugin)
+add_dependencies(test_retarget_node candide3 waters)

@@ -25,6 +25,9 @@ void addMappingNodeKinds(NodeRegistry& registry);
 void addRobotNodeKinds(NodeRegistry& registry,
                        std::function<std::shared_ptr<const PluginManager>()> plugins);
 
+// The Retarget clip node (retarget_node_kinds.cpp); part of standardNodeRegistry().
+void addRetargetNodeKinds(NodeRegistry& registry);
+
 // The kind that reads a face; its output is what faceModelOf() reads. Port values carry no
 // C++ type, so viewers ask for faces only from kinds known to make them.
 inline constexpr const char* loadFaceKindId = "load-face";

@@ -74,13 +74,8 @@ QIcon colourIcon(const std::array<std::uint8_t, 3>& colour) {
 LabellingWidget::LabellingWidget(QWidget* parent) : QWidget(parent) {
     undo_ = new QUndoStack(this);
     undoAction_ = undo_->createUndoAction(this, tr("Undo labelling"));
-    undoAction_->setShortcut(QKeySequence::Undo);
-    undoAction_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     redoAction_ = undo_->createRedoAction(this, tr("Redo labelling"));
-    redoAction_->setShortcut(QKeySequence::Redo);
-    redoAction_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    addAction(undoAction_);
-    addAction(redoAction_);
+    // No Ctrl+Z here: it would clash with the node editor's undo in the same window.
 
     viewport_ = new FaceViewport(this);
     viewport_->setObjectName(QStringLiteral("labellingViewport"));

@@ -47,3 +47,23 @@ add_test(NAME install.example_face_out_of_tree
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/out-of-tree
           -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.cmake)
 set_tests_properties(install.example_face_out_of_tree PROPERTIES LABELS "install" TIMEOUT 900)
+
+# Playback of the run's lookup table on a robot with a tighter jaw than it was recorded with,
+# and recording on its own.
+set_tests_properties(cli.robot_run_candide3_to_sim_robot PROPERTIES FIXTURES_SETUP sim_robot_table)
+facemap_robot_cli_test(robot_play_table_within_limits EXIT 0
+  OUTPUT "AUV11_jaw_drop@1 -> jaw_open=10; reached jaw_open=10; clamped to the limits: jaw_open"
+  ARGS robot play ${CMAKE_CURRENT_BINARY_DIR}/run-sim-robot/mapping.json --driver sim-robot
+       --config "{\"limits\": {\"jaw_open\": [0, 10]}, \"noise\": 0}" -e AUV11_jaw_drop@1 --hold 0)
+set_tests_properties(cli.robot_play_table_within_limits PROPERTIES FIXTURES_REQUIRED sim_robot_table)
+facemap_robot_cli_test(robot_play_whole_table EXIT 0 OUTPUT "back at neutral"
+  ARGS robot play ${CMAKE_CURRENT_BINARY_DIR}/run-sim-robot/mapping.json --hold 0)
+set_tests_properties(cli.robot_play_whole_table PROPERTIES FIXTURES_REQUIRED sim_robot_table)
+facemap_robot_cli_test(robot_record EXIT 0 OUTPUT "recorded 8 expressions of sim-robot in 9 poses (302 markers)"
+  ARGS robot record --driver sim-robot --actuators "brow_raise_*" -o ${CMAKE_CURRENT_BINARY_DIR}/sim-robot-brows.json)
+facemap_robot_cli_test(robot_unknown_driver EXIT 1 OUTPUT "no robot-driver plugin 'no-such-robot'"
+  ARGS robot record --driver no-such-robot -o ${CMAKE_CURRENT_BINARY_DIR}/never.json)
+facemap_robot_cli_test(robot_serial_servo_cannot_record EXIT 1 OUTPUT "cannot open the serial port"
+  ARGS robot record --driver serial-servo
+       --config "{\"port\": \"/dev/no-such-maestro\", \"channels\": [{\"channel\": 0, \"name\": \"jaw_open\", \"min_us\": 1200, \"max_us\": 1800, \"max_speed_us_per_s\": 400}]}"
+       -o ${CMAKE_CURRENT_BINARY_DIR}/never.json)

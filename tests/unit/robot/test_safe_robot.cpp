@@ -154,3 +154,28 @@ TEST(SafeRobot, RefusesPosesOfTheWrongSizeAndCommandsBeforeConnect) {
 }
 
 }  // namespace
+
+#include "facemap/robot/playback.hpp"
+
+namespace {
+
+TEST(Playback, TableValuesBeyondTheLimitsAreClampedAndReported) {
+    fm::robot::SimRobotConfig config;
+    config.noise = 0.0;
+    config.limits["jaw_open"] = {0.0, 10.0};
+    fm::robot::SimRobot sim(config);
+    fm::robot::SafeRobot robot(sim);
+    robot.connect();
+    const auto step = fm::robot::playPose(robot, "AUV11_jaw_drop@1",
+                                          {{"jaw_open", 20.0}, {"lid_left", 5.0}}, 0.2);
+    const int jaw = 6;
+    const int lid = 4;
+    EXPECT_DOUBLE_EQ(step.requested[jaw], 20.0);
+    EXPECT_DOUBLE_EQ(step.commanded[jaw], 10.0);
+    EXPECT_DOUBLE_EQ(step.reached[jaw], 10.0);
+    EXPECT_DOUBLE_EQ(step.reached[lid], 5.0);
+    EXPECT_EQ(step.clamped, std::vector<std::string>{"jaw_open"});
+    EXPECT_THROW((void)fm::robot::playPose(robot, "x", {{"ear_wiggle", 1.0}}, 0.0), fm::Error);
+}
+
+}  // namespace

@@ -28,6 +28,8 @@ install(TARGETS facemap RUNTIME DESTINATION bin)
 # facemap run: the studio's pipeline files, headless.
 target_sources(facemap PRIVATE cmd_run.cpp)
 target_link_libraries(facemap PRIVATE FaceMap::pipeline)
+# facemap robot record|play: robot faces through their driver plugins.
+target_sources(facemap PRIVATE cmd_robot.cpp)
 # facemap retarget: whole animations through a mapping table.
 target_sources(facemap PRIVATE cmd_retarget.cpp cmd_retarget_map.cpp)
 target_link_libraries(facemap PRIVATE FaceMap::retarget)

@@ -38,6 +38,7 @@ void addTrainCommand(CLI::App& app, CliContext& context);
 void addExperimentCommand(CLI::App& app, CliContext& context);
 void addRetargetCommand(CLI::App& app, CliContext& context);
 void addRetargetMapCommand(CLI::App& app, CliContext& context);
+void addRobotCommand(CLI::App& app, CliContext& context);
 void addRenderCommand(CLI::App& app, CliContext& context);  // GUI builds: FACEMAP_HAVE_RENDER
 void addReportCommand(CLI::App& app, CliContext& context);  // FACEMAP_HAVE_REVIEW_IMAGES
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     fm::cli::addExperimentCommand(app, context);
     fm::cli::addRetargetCommand(app, context);
     fm::cli::addRetargetMapCommand(app, context);
+    fm::cli::addRobotCommand(app, context);
 #ifdef FACEMAP_HAVE_RENDER
     fm::cli::addRenderCommand(app, context);
 #endif

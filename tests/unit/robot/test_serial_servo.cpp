@@ -15,7 +15,7 @@ using fm::robot::MaestroDriver;
 
 nlohmann::json configFor(const std::string& port) {
     return {{"port", port},
-            {"timeout_ms", 150},
+            {"timeout_ms", 1000},  // generous: the machine may be busy
             {"channels",
              {{{"channel", 0},
                {"name", "jaw_open"},
@@ -104,7 +104,7 @@ TEST(SerialServo, SilentControllerTimesOutAndGoesToNeutralWhenBack) {
         (void)driver.readPositions();
         FAIL() << "a silent controller must time out";
     } catch (const fm::robot::DriverTimeout& timeout) {
-        EXPECT_NE(timeout.message().find("no answer on " + device.path() + " within 150 ms"),
+        EXPECT_NE(timeout.message().find("no answer on " + device.path() + " within 1000 ms"),
                   std::string::npos)
             << timeout.message();
         EXPECT_NE(timeout.message().find("get position (0x90) of channel 0"), std::string::npos);

@@ -156,6 +156,35 @@ class TestLabellingReview : public QObject {
         QVERIFY(std::binary_search(after.begin(), after.end(), 57));
     }
 
+    void boxSelectionLeavesOutHiddenVertices() {
+        // Two 9 x 9 grids, the second 0.5 behind the first: seen from the front, perspective
+        // draws it smaller, inside the first, so every one of its vertices is hidden.
+        auto face = gridFace(8);
+        fm::Mesh& mesh = face->neutral;
+        const int front = static_cast<int>(mesh.vertices.rows());
+        fm::Positions both(2 * front, 3);
+        both << mesh.vertices, mesh.vertices;
+        both.bottomRows(front).col(2).array() -= 0.5;
+        const std::size_t triangles = mesh.triangles.size();
+        for (std::size_t t = 0; t < triangles; ++t) {
+            fm::Triangle back = mesh.triangles[t];
+            for (int& corner : back) {
+                corner += front;
+            }
+            mesh.triangles.push_back(back);
+        }
+        mesh.vertices = both;
+        fm::ui::LabellingWidget widget;
+        showGrid(widget, face);
+        const QRect all(QPoint(0, 0), widget.viewport()->size());
+        QVERIFY(widget.frontOnly());
+        const std::vector<int> seen = widget.verticesInBox(all);
+        QCOMPARE(seen.size(), std::size_t(front));
+        QCOMPARE(seen.back(), front - 1);
+        widget.setFrontOnly(false);
+        QCOMPARE(widget.verticesInBox(all).size(), std::size_t(2 * front));
+    }
+
     void regionsAreCreatedRenamedDeletedAndLabelsRoundTrip() {
         const auto face = gridFace(4);
         fm::ui::LabellingWidget widget;

@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QButtonGroup>
+#include <QCheckBox>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -115,6 +116,10 @@ LabellingWidget::LabellingWidget(QWidget* parent) : QWidget(parent) {
     brushRadius_->setValue(18);
     brushRadius_->setSuffix(tr(" px"));
     toolRow->addWidget(brushRadius_);
+    frontOnly_ = new QCheckBox(tr("Front only"), this);
+    frontOnly_->setChecked(true);
+    frontOnly_->setToolTip(tr("Box and brush leave out vertices hidden behind the surface"));
+    toolRow->addWidget(frontOnly_);
     toolRow->addStretch();
     auto* undoButton = new QToolButton(this);
     undoButton->setDefaultAction(undoAction_);
@@ -209,6 +214,12 @@ void LabellingWidget::setFace(const FaceModel* model, std::shared_ptr<const void
     labels.faceName = model_->name;
     labels.vertexCount = model_->vertexCount();
     values_ = model_->neutralValues();
+    onTriangle_.assign(static_cast<std::size_t>(model_->vertexCount()), false);
+    for (const Triangle& triangle : model_->neutral.triangles) {
+        for (int corner : triangle) {
+            onTriangle_[static_cast<std::size_t>(corner)] = true;
+        }
+    }
     viewport_->setMesh(model_->neutral);
     viewport_->scene().setVertexPointsVisible(true, 4.0, std::nullopt);
     current_ =
@@ -467,7 +478,27 @@ std::vector<int> LabellingWidget::verticesInBox(const QRect& rectangle) const {
         projected.emplace_back(p.x(), p.y());
     }
     const QRectF r = QRectF(rectangle).normalized();
-    return review::verticesInRectangle(projected, {r.left(), r.top()}, {r.right(), r.bottom()});
+    return withoutHidden(
+        review::verticesInRectangle(projected, {r.left(), r.top()}, {r.right(), r.bottom()}));
+}
+
+void LabellingWidget::setFrontOnly(bool frontOnly) {
+    frontOnly_->setChecked(frontOnly);
+}
+bool LabellingWidget::frontOnly() const {
+    return frontOnly_->isChecked();
+}
+
+std::vector<int> LabellingWidget::withoutHidden(std::vector<int> vertices) const {
+    if (!frontOnly()) {
+        return vertices;
+    }
+    // Seen when a pick at its own drawn position lands on a triangle it is a corner of.
+    std::erase_if(vertices, [this](int v) {
+        return onTriangle_[static_cast<std::size_t>(v)] &&
+               viewport_->vertexAt(viewport_->vertexPosition(v)) != v;
+    });
+    return vertices;
 }
 
 std::vector<int> LabellingWidget::verticesNear(const QPointF& centre, double radius) const {
@@ -476,7 +507,7 @@ std::vector<int> LabellingWidget::verticesNear(const QPointF& centre, double rad
         const QPointF p = viewport_->vertexPosition(v);
         projected.emplace_back(p.x(), p.y());
     }
-    return review::verticesInCircle(projected, {centre.x(), centre.y()}, radius);
+    return withoutHidden(review::verticesInCircle(projected, {centre.x(), centre.y()}, radius));
 }
 
 void LabellingWidget::onVertexPicked(int vertex, Qt::KeyboardModifiers modifiers) {

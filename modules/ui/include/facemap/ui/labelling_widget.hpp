@@ -17,6 +17,7 @@
 #include "facemap/core/region.hpp"
 
 class QButtonGroup;
+class QCheckBox;
 class QLabel;
 class QListWidget;
 class QRubberBand;
@@ -62,8 +63,11 @@ class LabellingWidget : public QWidget {
     [[nodiscard]] QString currentRegion() const;
     // Adds (or with `remove` removes) vertices to the current region: one undo step.
     bool applyToCurrentRegion(const std::vector<int>& vertices, bool remove);
-    // The vertices whose drawn positions fall in a rectangle of viewport pixels.
+    // The vertices whose drawn positions fall in a rectangle of viewport pixels; with
+    // front-only (the default) not those hidden behind the surface (the back of a head).
     [[nodiscard]] std::vector<int> verticesInBox(const QRect& rectangle) const;
+    void setFrontOnly(bool frontOnly);
+    [[nodiscard]] bool frontOnly() const;
 
     // Deforms the face: one parameter of the sliders (clamped to its range).
     void setParameter(int parameter, double value);
@@ -95,6 +99,7 @@ class LabellingWidget : public QWidget {
     void rebuildSliders();
     void onVertexPicked(int vertex, Qt::KeyboardModifiers modifiers);
     [[nodiscard]] std::vector<int> verticesNear(const QPointF& centre, double radius) const;
+    [[nodiscard]] std::vector<int> withoutHidden(std::vector<int> vertices) const;
     void chooseAndSave();
     void chooseAndLoad();
     void promptNewRegion();
@@ -114,6 +119,8 @@ class LabellingWidget : public QWidget {
     QListWidget* regionList_ = nullptr;
     QLabel* status_ = nullptr;
     QSpinBox* brushRadius_ = nullptr;
+    QCheckBox* frontOnly_ = nullptr;
+    std::vector<bool> onTriangle_;  // vertices no triangle uses are never hidden
     QButtonGroup* tools_ = nullptr;
     QWidget* sliders_ = nullptr;
     std::vector<QSlider*> sliderList_;

@@ -18,3 +18,5 @@ target_compile_definitions(facemap_ui PRIVATE QCUSTOMPLOT_USE_LIBRARY)
 set_target_properties(facemap_ui PROPERTIES AUTOMOC ON)
 vtk_module_autoinit(TARGETS facemap_ui MODULES ${VTK_LIBRARIES})
 add_library(FaceMap::ui ALIAS facemap_ui)
+# The retarget timeline player (issue 8).
+target_link_libraries(facemap_ui PUBLIC FaceMap::retarget PRIVATE FaceMap::plugin)

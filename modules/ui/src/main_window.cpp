@@ -44,6 +44,7 @@
 #include "facemap/ui/node_palette.hpp"
 #include "facemap/ui/pipeline_runner.hpp"
 #include "facemap/ui/properties_panel.hpp"
+#include "facemap/ui/retarget_player.hpp"
 #include "facemap/ui/review_docks.hpp"
 
 namespace fm::ui {
@@ -266,6 +267,8 @@ void MainWindow::createMenus() {
     run->addAction(runSelected_);
     run->addAction(pause_);
     run->addAction(cancel_);
+    run->addSeparator();
+    run->addAction(tr("Retarget &Player..."), this, [this] { openRetargetPlayer(this); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(about_);

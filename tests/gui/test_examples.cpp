@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QDirIterator>
 #include <QDockWidget>
+#include <QLayout>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -107,9 +108,14 @@ void TestExamples::theWindowFitsASmallScreen() {
                  .arg(window.height())
                  .arg(window.minimumSizeHint().width())
                  .arg(window.minimumSizeHint().height());
-    qInfo().noquote() << sizes;
+    // It opens at 1280 x 800 and could be smaller: every dock keeps a usable width.
+    QVERIFY2(window.width() == 1280 && window.height() == 800, qPrintable(sizes));
     QVERIFY2(window.minimumSizeHint().width() <= 1280 && window.minimumSizeHint().height() <= 800,
              qPrintable(sizes));
+    for (const char* name :
+         {"paletteDock", "propertiesDock", "facesDock", "parametersDock", "trainingDock"}) {
+        QVERIFY2(window.findChild<QDockWidget*>(name)->width() >= 180, name);
+    }
 }
 
 void TestExamples::candideToWatersRunsToAReviewWithMappings() {

@@ -16,6 +16,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
@@ -133,7 +134,18 @@ MainWindow::MainWindow(const pipeline::NodeRegistry& registry, QWidget* parent)
     connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
     setAutosaveInterval(QSettings().value(QStringLiteral("autosave/seconds"), 60).toInt());
 
+    // Docks hidden after they were added (Labelling, Review) left their share in the minimum
+    // size; recompute it first, or the window opens larger than a small screen.
+    layout()->activate();
     resize(1280, 800);
+    // The shares of the columns, once every dock is in (later ones widen their column).
+    const auto dockNamed = [this](const char* name) {
+        return findChild<QDockWidget*>(QString::fromLatin1(name));
+    };
+    resizeDocks({dockNamed("paletteDock"), dockNamed("propertiesDock")}, {250, 450}, Qt::Vertical);
+    resizeDocks({dockNamed("paletteDock"), dockNamed("facesDock")}, {210, 420}, Qt::Horizontal);
+    resizeDocks({dockNamed("facesDock"), dockNamed("parametersDock")}, {400, 300}, Qt::Vertical);
+    resizeDocks({dockNamed("trainingDock")}, {240}, Qt::Vertical);
     updateTitle();
     updateRunActions();
 }
@@ -415,10 +427,6 @@ void MainWindow::createDocks() {
         dock(tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
     tabifyDockWidget(trainingDock, logDock);
     trainingDock->raise();
-    resizeDocks({paletteDock, propertiesDock}, {250, 450}, Qt::Vertical);
-    resizeDocks({paletteDock, facesDock}, {210, 400}, Qt::Horizontal);
-    resizeDocks({facesDock, parametersDock}, {430, 330}, Qt::Vertical);
-    resizeDocks({trainingDock}, {240}, Qt::Vertical);
 }
 
 void MainWindow::restoreSettings() {

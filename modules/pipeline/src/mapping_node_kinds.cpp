@@ -285,51 +285,26 @@ NodeKind dynamicAnalysisKind() {
     return kind;
 }
 
-// "SOURCE_LABEL -> PARAM=VALUE, PARAM=VALUE" (an empty right side: map to neutral).
+// One line of the Review node's `overrides` (syntax in mapping_values.hpp) applied to the
+// combined row of its source label.
 void applyOverride(fec::MappingTable& table, const std::string& line, std::size_t index) {
     const std::string field = "overrides/" + std::to_string(index);
-    const auto arrow = line.find("->");
-    if (arrow == std::string::npos) {
-        throw Error::atField(nodeOrigin("review"), field,
-                             "expected 'source label -> parameter=value, ...', got '" + line + "'");
-    }
-    const auto trim = [](std::string text) {
-        const auto first = text.find_first_not_of(" \t");
-        const auto last = text.find_last_not_of(" \t");
-        return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
-    };
-    const std::string label = trim(line.substr(0, arrow));
-    auto row = std::find_if(table.combined.begin(), table.combined.end(),
-                            [&](const fec::CombinedMapping& m) { return m.source.label == label; });
+    Override entry = parseOverride(line, nodeOrigin("review"), field);
+    auto row = std::find_if(
+        table.combined.begin(), table.combined.end(),
+        [&](const fec::CombinedMapping& m) { return m.source.label == entry.label; });
     if (row == table.combined.end()) {
         throw Error::atField(nodeOrigin("review"), field,
-                             "no source expression '" + label + "' in the combined table");
+                             "no source expression '" + entry.label + "' in the combined table");
     }
-    std::vector<std::pair<std::string, double>> values;
-    std::stringstream rest(line.substr(arrow + 2));
-    std::string item;
-    while (std::getline(rest, item, ',')) {
-        item = trim(item);
-        if (item.empty()) {
-            continue;
-        }
-        const auto equals = item.find('=');
-        const std::string name = trim(item.substr(0, equals));
-        if (equals == std::string::npos ||
-            std::find(table.targetParameters.begin(), table.targetParameters.end(), name) ==
-                table.targetParameters.end()) {
+    for (const auto& [name, value] : entry.values) {
+        if (std::find(table.targetParameters.begin(), table.targetParameters.end(), name) ==
+            table.targetParameters.end()) {
             throw Error::atField(nodeOrigin("review"), field,
-                                 "'" + item + "' is not target-parameter=value");
+                                 "'" + name + "' is not a parameter of the target face");
         }
-        char* end = nullptr;
-        const std::string number = trim(item.substr(equals + 1));
-        const double value = std::strtod(number.c_str(), &end);
-        if (number.empty() || *end != '\0' || !std::isfinite(value)) {
-            throw Error::atField(nodeOrigin("review"), field, "'" + number + "' is not a number");
-        }
-        values.emplace_back(name, value);
     }
-    row->target = std::move(values);
+    row->target = std::move(entry.values);
     row->regions = {"override"};
 }
 

@@ -18,18 +18,6 @@ std::string trim(const std::string& text) {
     return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
 }
 
-// Shortest text that reads back as the same double.
-std::string number(double value) {
-    char buffer[32];
-    for (int precision = 1; precision <= 17; ++precision) {
-        std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-        if (std::strtod(buffer, nullptr) == value) {
-            break;
-        }
-    }
-    return buffer;
-}
-
 std::string fixed2(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.2f", value);
@@ -116,42 +104,11 @@ Eigen::VectorXd sourceVertexErrors(const pipeline::Analysis& analysis,
     return errors;
 }
 
-std::string formatOverride(const Override& entry) {
-    std::string line = entry.label + " ->";
-    for (std::size_t i = 0; i < entry.values.size(); ++i) {
-        line +=
-            (i == 0 ? " " : ", ") + entry.values[i].first + "=" + number(entry.values[i].second);
-    }
-    return line;
-}
-
 Override parseOverrideValues(const std::string& label, const std::string& text) {
     Override result;
     result.label = trim(label);
-    std::stringstream rest(text);
-    std::string item;
-    while (std::getline(rest, item, ',')) {
-        item = trim(item);
-        if (item.empty()) {
-            continue;
-        }
-        const auto equals = item.find('=');
-        const std::string name = trim(item.substr(0, equals));
-        const std::string value = equals == std::string::npos ? "" : trim(item.substr(equals + 1));
-        char* end = nullptr;
-        const double parsed = std::strtod(value.c_str(), &end);
-        if (equals == std::string::npos || name.empty() || value.empty() || *end != '\0' ||
-            !std::isfinite(parsed)) {
-            throw Error::atField("review", "overrides/" + result.label,
-                                 "'" + item + "' is not parameter=number");
-        }
-        result.values.emplace_back(name, parsed);
-    }
+    result.values = pipeline::parseOverrideValues(text, "review", "overrides/" + result.label);
     return result;
-}
-
-std::string overrideLabel(const std::string& line) {
-    return trim(line.substr(0, line.find("->")));
 }
 
 std::vector<std::string> withOverride(std::vector<std::string> lines, const Override& entry) {

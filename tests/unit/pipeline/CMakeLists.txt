@@ -4,3 +4,4 @@ facemap_test(test_pipeline_node_kinds SOURCES test_node_kinds.cpp
 if(TARGET candide3)
   add_dependencies(test_pipeline_node_kinds candide3)
 endif()
+facemap_test(test_pipeline_overrides SOURCES test_overrides.cpp LIBRARIES FaceMap::pipeline)

@@ -37,4 +37,23 @@ struct MappingResult {
     std::vector<std::string> overrides;  // "source label -> target values", as entered
 };
 
+// One supervisor override of a combined row, "SOURCE_LABEL -> PARAM=VALUE, PARAM=VALUE"
+// (nothing after the arrow: map to neutral). The Review node's `overrides` setting and the
+// studio's lookup-table editor read and write this one syntax through these functions.
+struct Override {
+    std::string label;
+    std::vector<std::pair<std::string, double>> values;
+};
+// Values in the shortest text that reads back as the same number.
+[[nodiscard]] std::string formatOverride(const Override& entry);
+// The right side of the arrow. Throws fm::Error at (origin, field) for an item that is not
+// name=number (a finite number).
+[[nodiscard]] std::vector<std::pair<std::string, double>> parseOverrideValues(
+    const std::string& text, const std::string& origin, const std::string& field);
+// A whole line. Throws fm::Error at (origin, field) without an arrow or with a bad item.
+[[nodiscard]] Override parseOverride(const std::string& line, const std::string& origin,
+                                     const std::string& field);
+// The label of a line (the text before the arrow, trimmed; the whole line without one).
+[[nodiscard]] std::string overrideLabel(const std::string& line);
+
 }  // namespace fm::pipeline

@@ -16,6 +16,7 @@
 #include "facemap/fec/mapping_table.hpp"
 #include "facemap/pipeline/evaluator.hpp"
 #include "facemap/pipeline/mapping_values.hpp"
+#include "facemap/pipeline/mapping_values.hpp"
 
 namespace fm::review {
 
@@ -38,16 +39,13 @@ struct RegionPairs {
 [[nodiscard]] Eigen::VectorXd sourceVertexErrors(const pipeline::Analysis& analysis,
                                                  const fec::MappingTable& table, int vertexCount);
 
-// Overrides of combined rows: "SOURCE_LABEL -> PARAM=VALUE, ..." (the Review node's syntax).
-struct Override {
-    std::string label;
-    std::vector<std::pair<std::string, double>> values;
-};
-[[nodiscard]] std::string formatOverride(const Override& entry);
-// Reads "label -> p=v, ..." from a table cell's text: `text` is the right side only.
+// Overrides of combined rows, in the Review node's syntax (pipeline/mapping_values.hpp).
+using pipeline::formatOverride;
+using pipeline::Override;
+using pipeline::overrideLabel;
+// Reads the right side of "label -> p=v, ..." from a table cell's text.
 // Throws fm::Error (field "overrides/<label>") for an item that is not name=number.
 [[nodiscard]] Override parseOverrideValues(const std::string& label, const std::string& text);
-[[nodiscard]] std::string overrideLabel(const std::string& line);
 // `lines` with the line of the same label replaced (or appended when there was none).
 [[nodiscard]] std::vector<std::string> withOverride(std::vector<std::string> lines,
                                                     const Override& entry);

@@ -45,6 +45,7 @@ facemap_robot_cli_test(example_face_loads EXIT 0 OUTPUT "vertices:   4"
 add_test(NAME install.example_face_out_of_tree
   COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/out-of-tree
+          "-DHOST_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DHOST_LINKER_FLAGS=${CMAKE_SHARED_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.cmake)
 set_tests_properties(install.example_face_out_of_tree PROPERTIES LABELS "install" TIMEOUT 900)
 

@@ -20,8 +20,12 @@ endforeach()
 # The installed copy of the in-tree build would win the id; this test is about the other one.
 file(REMOVE ${WORK}/prefix/lib/facemap/plugins/example_face.so)
 
+# A plugin is built with the host's compiler flags: a sanitizer build of the host, for one,
+# makes Eigen allocate differently, and a face the plugin allocates is freed by the host.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/plugins/example-face -B ${WORK}/build -G Ninja
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix
+    "-DCMAKE_CXX_FLAGS=${HOST_CXX_FLAGS}" "-DCMAKE_SHARED_LINKER_FLAGS=${HOST_LINKER_FLAGS}"
+    "-DCMAKE_MODULE_LINKER_FLAGS=${HOST_LINKER_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK}/build)
 if(NOT EXISTS ${WORK}/build/example_face.so)
   message(FATAL_ERROR "the out-of-tree build made no example_face.so")

@@ -11,6 +11,7 @@ function(facemap_test name)
   target_compile_definitions(${name} PRIVATE
     FACEMAP_TEST_DATA="${FACEMAP_TEST_DATA}" FACEMAP_RESOURCES="${FACEMAP_RESOURCES}"
     FACEMAP_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${ARG_LABELS}")
 endfunction()

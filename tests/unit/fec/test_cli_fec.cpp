@@ -9,30 +9,14 @@
 
 #include "facemap/fec/mapping_table_io.hpp"
 #include "facemap/io/files.hpp"
+#include "facemap_cli.hpp"
 
 namespace {
 
-struct CommandResult {
-    int exit = -1;
-    std::string output;  // stdout and stderr
-};
+using fm::test::CommandResult;
 
 CommandResult facemap(const std::string& arguments) {
-    const std::string command =
-        std::string(FACEMAP_BINARY_DIR) + "/bin/facemap " + arguments + " 2>&1";
-    CommandResult run;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) {
-        return run;
-    }
-    char buffer[4096];
-    std::size_t read = 0;
-    while ((read = fread(buffer, 1, sizeof buffer, pipe)) > 0) {
-        run.output.append(buffer, read);
-    }
-    const int status = pclose(pipe);
-    run.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+    return fm::test::runFacemap(arguments);
 }
 
 std::filesystem::path scratch(const std::string& name) {

@@ -11,33 +11,18 @@
 
 #include "facemap/io/documents.hpp"
 #include "facemap/render/image.hpp"
+#include "facemap_cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using fm::render::Colour;
 
-struct CommandResult {
-    int exitCode;
-    std::string output;  // stdout and stderr
-};
+using fm::test::CommandResult;
 
+// Without a display: the renderer must work offscreen.
 CommandResult facemap(const std::string& arguments) {
-    const std::string command = "env -u DISPLAY -u WAYLAND_DISPLAY " +
-                                std::string(FACEMAP_BINARY_DIR) + "/bin/facemap " + arguments +
-                                " 2>&1";
-    CommandResult run{-1, {}};
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) {
-        return run;
-    }
-    std::array<char, 512> buffer{};
-    while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) {
-        run.output += buffer.data();
-    }
-    const int status = pclose(pipe);
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+    return fm::test::runFacemap(arguments, "env -u DISPLAY -u WAYLAND_DISPLAY");
 }
 
 class CliRender : public ::testing::Test {
@@ -76,7 +61,7 @@ std::map<Colour, Spot> colourSpots(const fm::render::Image& image) {
 TEST_F(CliRender, Candide3RegionsAppearWhereTheFaceHasThem) {
     const fs::path png = dir / "candide3.png";
     const CommandResult run = facemap("render candide3 --flat --size 400x480 -o " + png.string());
-    ASSERT_EQ(run.exitCode, 0) << run.output;
+    ASSERT_EQ(run.exit, 0) << run.output;
     EXPECT_NE(run.output.find("6 regions"), std::string::npos) << run.output;
     const fm::render::Image image = fm::render::readPng(png);
     ASSERT_EQ(image.width, 400);
@@ -110,10 +95,10 @@ TEST_F(CliRender, Candide3RegionsAppearWhereTheFaceHasThem) {
 TEST_F(CliRender, ParametersDeformTheFace) {
     const fs::path neutral = dir / "neutral.png";
     const fs::path open = dir / "open.png";
-    ASSERT_EQ(facemap("render candide3 --flat --size 200x240 -o " + neutral.string()).exitCode, 0);
-    const CommandResult run = facemap("render candide3 --flat --size 200x240 --param AUV11_jaw_drop=1 -o " +
-                            open.string());
-    ASSERT_EQ(run.exitCode, 0) << run.output;
+    ASSERT_EQ(facemap("render candide3 --flat --size 200x240 -o " + neutral.string()).exit, 0);
+    const CommandResult run = facemap(
+        "render candide3 --flat --size 200x240 --param AUV11_jaw_drop=1 -o " + open.string());
+    ASSERT_EQ(run.exit, 0) << run.output;
     // Dropping the jaw moves the jaw region down the image.
     const Colour jaw{0, 160, 0};
     const auto before = colourSpots(fm::render::readPng(neutral)).at(jaw);
@@ -124,17 +109,17 @@ TEST_F(CliRender, ParametersDeformTheFace) {
 TEST_F(CliRender, BadParametersAreUsageErrorsThatNameThem) {
     const std::string out = " -o " + (dir / "x.png").string();
     CommandResult run = facemap("render candide3 --param NoSuchUnit=1" + out);
-    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_EQ(run.exit, 2);
     EXPECT_NE(run.output.find("NoSuchUnit"), std::string::npos) << run.output;
     run = facemap("render candide3 --param AUV11_jaw_drop=wide" + out);
-    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_EQ(run.exit, 2);
     EXPECT_NE(run.output.find("AUV11_jaw_drop"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("not a number"), std::string::npos) << run.output;
     run = facemap("render candide3 --param AUV11_jaw_drop=1000" + out);
-    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_EQ(run.exit, 2);
     EXPECT_NE(run.output.find("outside its range"), std::string::npos) << run.output;
     run = facemap("render candide3 --size 10x" + out);
-    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_EQ(run.exit, 2);
     EXPECT_NE(run.output.find("--size"), std::string::npos) << run.output;
     EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
@@ -142,13 +127,13 @@ TEST_F(CliRender, BadParametersAreUsageErrorsThatNameThem) {
 TEST_F(CliRender, MissingInputsFailWithTheirNames) {
     const std::string out = " -o " + (dir / "x.png").string();
     CommandResult run = facemap("render " + (dir / "nothing.wfm").string() + out);
-    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_EQ(run.exit, 1);
     EXPECT_NE(run.output.find("nothing.wfm"), std::string::npos) << run.output;
     run = facemap("render candide3 --regions " + (dir / "none.json").string() + out);
-    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_EQ(run.exit, 1);
     EXPECT_NE(run.output.find("none.json"), std::string::npos) << run.output;
     run = facemap("render candide3 -o " + (dir / "no/such/dir.png").string());
-    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_EQ(run.exit, 1);
 }
 
 }  // namespace

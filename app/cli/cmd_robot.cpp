@@ -1,5 +1,6 @@
 // facemap robot record|play: robot faces through their driver plugins and the safety layer.
 //   facemap robot record --driver sim-robot [--config JSON] -o set.json
+//   facemap robot record --driver serial-servo --config '{..., "tracker": "tcp://HOST:PORT"}' ...
 //   facemap robot play TABLE.json --driver sim-robot [--expression LABEL ...] [--hold S]
 
 #include <iomanip>
@@ -82,6 +83,11 @@ void addRobotCommand(CLI::App& app, CliContext& context) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     record->add_option("--actuators", recording->actuators, "Actuator names or globs");
+    record
+        ->add_option("--settle-timeout", recording->settle.timeout,
+                     "With an external marker tracker: seconds to wait for still markers")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     record->callback([&context, recordOptions, recordOutput, recording] {
         context.run([&] {
             auto driver = makeDriver(context, *recordOptions);
@@ -93,8 +99,13 @@ void addRobotCommand(CLI::App& app, CliContext& context) {
             std::cout << "recorded " << result.expressions.size() << " expressions of "
                       << result.face.name << " in " << result.poses << " poses ("
                       << result.face.vertexCount() << " markers); measurement noise "
-                      << result.sampleStd << ", noise floor " << result.noiseFloor << "\n"
-                      << "wrote " << *recordOutput << "\n";
+                      << result.sampleStd << ", noise floor " << result.noiseFloor << "\n";
+            if (!result.tracker.empty()) {
+                std::cout << "markers from marker tracker " << result.tracker << "; waited "
+                          << std::fixed << std::setprecision(1) << result.settleSeconds
+                          << " s in all for them to stop moving\n";
+            }
+            std::cout << "wrote " << *recordOutput << "\n";
         });
     });
 
@@ -158,8 +169,8 @@ void addRobotCommand(CLI::App& app, CliContext& context) {
             }
             safe.moveTo(safe.neutral());
             safe.disconnect();
-            std::cout << "played " << sequence.size() << " expressions on " << play->driver.driver << " ("
-                      << clampedSteps << " clamped), back at neutral\n";
+            std::cout << "played " << sequence.size() << " expressions on " << play->driver.driver
+                      << " (" << clampedSteps << " clamped), back at neutral\n";
         });
     });
 }

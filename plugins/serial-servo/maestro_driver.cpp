@@ -50,6 +50,10 @@ MaestroConfig maestroConfigFromJson(const nlohmann::json& config) {
     if (result.timeoutMs <= 0 || result.baud <= 0) {
         throw Error::atField(kOrigin, "/timeout_ms", "baud and timeout_ms must be positive");
     }
+    if (config.contains("tracker") && !config.at("tracker").is_null() &&
+        config.at("tracker") != "") {
+        result.tracker = trackerLinkFromJson(config.at("tracker"), kOrigin, "/tracker");
+    }
     if (config.contains("device_speed_limit")) {
         result.deviceSpeedLimit = config.at("device_speed_limit").get<bool>();
     }
@@ -91,7 +95,11 @@ MaestroConfig maestroConfigFromJson(const nlohmann::json& config) {
     return result;
 }
 
-MaestroDriver::MaestroDriver(MaestroConfig config) : config_(std::move(config)) {}
+MaestroDriver::MaestroDriver(MaestroConfig config) : config_(std::move(config)) {
+    if (config_.tracker) {
+        tracker_ = makeStreamTracker(*config_.tracker);
+    }
+}
 
 MaestroDriver::~MaestroDriver() {
     disconnect();
@@ -135,6 +143,9 @@ void MaestroDriver::connect() {
 }
 
 void MaestroDriver::disconnect() {
+    if (tracker_) {
+        tracker_->disconnect();
+    }
     if (port_) {
         port_->close();
         port_.reset();
@@ -231,9 +242,12 @@ std::vector<std::string> MaestroDriver::readErrors() {
 }
 
 Positions MaestroDriver::measureMarkers() {
+    if (tracker_) {
+        return tracker_->measure().positions;
+    }
     throw Error::inFile(config_.port,
                         "serial-servo drives servos and has no marker tracker: it cannot "
-                        "measure a face");
+                        "measure a face (set \"tracker\" to the address of a marker stream)");
 }
 
 }  // namespace fm::robot

@@ -10,7 +10,10 @@ std::vector<DriverSetting> SerialServoPlugin::settings() const {
             {"timeout_ms", 200, "milliseconds to wait for an answer"},
             {"device_speed_limit", true, "also set the Maestro's own speed limit"},
             {"channels", nlohmann::json::array(),
-             "[{channel, name, min_us, max_us, neutral_us, max_speed_us_per_s}]"}};
+             "[{channel, name, min_us, max_us, neutral_us, max_speed_us_per_s}]"},
+            {"tracker", "",
+             "address of the marker tracker's stream (tcp://HOST:PORT or serial:/dev/DEVICE); "
+             "empty: no tracker, play only"}};
 }
 
 std::unique_ptr<robot::RobotDriver> SerialServoPlugin::create(const nlohmann::json& config) const {

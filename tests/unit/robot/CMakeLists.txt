@@ -2,7 +2,7 @@
 # the serial-servo driver against a simulated Maestro on a pseudo-terminal.
 set(sim_robot_dir ${CMAKE_SOURCE_DIR}/plugins/sim-robot)
 facemap_test(test_robot
-  SOURCES test_safe_robot.cpp test_recording.cpp test_maestro_protocol.cpp
+  SOURCES test_safe_robot.cpp test_recording.cpp test_maestro_protocol.cpp test_marker_stream.cpp
           ${sim_robot_dir}/sim_robot.cpp
   LIBRARIES FaceMap::robot FaceMap::fec FaceMap::io nlohmann_json::nlohmann_json)
 target_include_directories(test_robot PRIVATE ${sim_robot_dir})
@@ -13,12 +13,24 @@ target_include_directories(test_robot_plugins PRIVATE ${sim_robot_dir})
 add_dependencies(test_robot_plugins sim_robot)
 
 if(TARGET serial_servo)
-  find_package(Qt6 REQUIRED COMPONENTS SerialPort)
+  find_package(Qt6 REQUIRED COMPONENTS SerialPort Network)
   facemap_test(test_serial_servo
     SOURCES test_serial_servo.cpp maestro_simulator.cpp
             ${CMAKE_SOURCE_DIR}/plugins/serial-servo/maestro_driver.cpp
-    LIBRARIES FaceMap::robot Qt6::SerialPort nlohmann_json::nlohmann_json)
+            ${CMAKE_SOURCE_DIR}/plugins/serial-servo/tracker_link.cpp
+    LIBRARIES FaceMap::robot Qt6::SerialPort Qt6::Network nlohmann_json::nlohmann_json)
   target_include_directories(test_serial_servo PRIVATE ${CMAKE_SOURCE_DIR}/plugins/serial-servo)
+  # A servo face recorded through a simulated tracking program over TCP; the CLI test in it
+  # runs the built facemap with the serial-servo plugin.
+  facemap_test(test_serial_servo_tracker
+    SOURCES test_serial_servo_tracker.cpp maestro_simulator.cpp marker_stream_server.cpp
+            ${CMAKE_SOURCE_DIR}/plugins/serial-servo/maestro_driver.cpp
+            ${CMAKE_SOURCE_DIR}/plugins/serial-servo/tracker_link.cpp
+    LIBRARIES FaceMap::robot FaceMap::io Qt6::SerialPort Qt6::Network
+              nlohmann_json::nlohmann_json)
+  target_include_directories(test_serial_servo_tracker
+    PRIVATE ${CMAKE_SOURCE_DIR}/plugins/serial-servo)
+  add_dependencies(test_serial_servo_tracker facemap serial_servo)
 endif()
 
 # Command-line tests of robot faces (same runner as tests/cli).

@@ -1,8 +1,8 @@
 #pragma once
 // What a robot face's driver offers (thesis 2.2.6, 5.1): actuators with hard limits and a
 // maximum speed, connect/disconnect, targets, the positions the device reports, and marker
-// measurements. Drivers send what they are given; limits and speed are enforced one layer up,
-// in SafeRobot, so that every driver gets them.
+// measurements (its own, or an external MarkerTracker's). Drivers send what they are given;
+// limits and speed are enforced one layer up, in SafeRobot, so that every driver gets them.
 
 #include <Eigen/Core>
 #include <string>
@@ -11,6 +11,7 @@
 #include "facemap/core/error.hpp"
 #include "facemap/core/mesh.hpp"
 #include "facemap/robot/clock.hpp"
+#include "facemap/robot/marker_tracker.hpp"
 
 namespace fm::robot {
 
@@ -55,6 +56,11 @@ class RobotDriver {
     [[nodiscard]] virtual Positions measureMarkers() = 0;
     // The markers' nominal layout and triangles, for display; recording uses measurements.
     [[nodiscard]] virtual Mesh markerMesh() const = 0;
+
+    // The external tracker this driver is paired with, or none. With one, recording
+    // measures through it (and waits for its markers to stop moving) instead of calling
+    // measureMarkers(); the driver keeps owning it.
+    [[nodiscard]] virtual MarkerTracker* markerTracker() { return nullptr; }
 };
 
 }  // namespace fm::robot

@@ -221,6 +221,9 @@ RobotStatus SafeRobot::status() {
             status.errors.push_back(error.message());
         }
     }
+    if (const MarkerTracker* tracker = driver_->markerTracker()) {
+        status.tracker = tracker->status();
+    }
     status.answering = !lostContact_;
     status.text = !connected_     ? "disconnected"
                   : lostContact_  ? "not answering"

@@ -131,6 +131,10 @@ TEST(SerialServoTracker, RecordsTheMeasuredDisplacementsWithinTheNoise) {
     EXPECT_EQ(device.target(3), 6000);
     EXPECT_EQ(recording.face.metadata.at("markers"),
               "nose lip_lower chin corner_left corner_right");
+    EXPECT_NE(robot.status().tracker.find("marker tracker " + tracker.address() +
+                                          ": connected, 5 markers"),
+              std::string::npos)
+        << robot.status().tracker;
 }
 
 TEST(SerialServoTracker, FacemapRobotRecordWritesTheMeasuredSet) {
@@ -285,6 +289,7 @@ TEST(SerialServoTracker, TrackerFallingSilentDuringRecordingLeavesTheFaceAtNeutr
             << timeout.what();
     }
     EXPECT_EQ(device.target(0), 6000);
+    EXPECT_NE(robot.status().tracker.find("sent no frame"), std::string::npos);
 }
 
 TEST(SerialServoTracker, StreamOverASerialPort) {

@@ -30,6 +30,7 @@ struct RobotStatus {
     bool moving = false;
     std::vector<std::string> errors;  // device errors and time-outs seen since the last status
     std::string text;
+    std::string tracker;  // the paired marker tracker's status, empty without one
 };
 
 class SafeRobot {

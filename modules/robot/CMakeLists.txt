@@ -3,6 +3,6 @@
 # plugins that talk to hardware (QtSerialPort) live under plugins/.
 facemap_library(facemap_robot
   SOURCES src/clock.cpp src/safe_robot.cpp src/recording.cpp src/maestro_protocol.cpp
-          src/measured_deformer.cpp src/playback.cpp src/tracker_stream.cpp
+          src/measured_deformer.cpp src/playback.cpp src/tracker_stream.cpp src/pipe_line_source.cpp
   PUBLIC FaceMap::core)
 add_library(FaceMap::robot ALIAS facemap_robot)

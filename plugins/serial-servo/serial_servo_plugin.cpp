@@ -12,7 +12,8 @@ std::vector<DriverSetting> SerialServoPlugin::settings() const {
             {"channels", nlohmann::json::array(),
              "[{channel, name, min_us, max_us, neutral_us, max_speed_us_per_s}]"},
             {"tracker", "",
-             "address of the marker tracker's stream (tcp://HOST:PORT or serial:/dev/DEVICE); "
+             "address of the marker tracker's stream (tcp://HOST:PORT, serial:/dev/DEVICE or "
+             "pipe:/PATH); "
              "empty: no tracker, play only"}};
 }
 

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "facemap/robot/pipe_line_source.hpp"
+
 namespace fm::robot {
 namespace {
 
@@ -110,7 +112,15 @@ class QtDeviceLink final : public LineSource {
 }  // namespace
 
 std::string TrackerLinkConfig::address() const {
-    return kind == Kind::Tcp ? "tcp://" + host + ":" + std::to_string(port) : "serial:" + device;
+    switch (kind) {
+        case Kind::Tcp:
+            return "tcp://" + host + ":" + std::to_string(port);
+        case Kind::Serial:
+            return "serial:" + device;
+        case Kind::Pipe:
+            break;
+    }
+    return "pipe:" + device;
 }
 
 TrackerLinkConfig trackerLinkFromJson(const nlohmann::json& setting, const std::string& origin,
@@ -142,12 +152,14 @@ TrackerLinkConfig trackerLinkFromJson(const nlohmann::json& setting, const std::
                              "must be the tracker's address (\"tcp://127.0.0.1:5555\") or "
                              "{\"address\": ..., \"timeout_ms\": ...}");
     }
-    if (text.rfind("serial:", 0) == 0) {
-        config.kind = TrackerLinkConfig::Kind::Serial;
-        config.device = text.substr(7);
+    const bool serial = text.rfind("serial:", 0) == 0;
+    if (serial || text.rfind("pipe:", 0) == 0) {
+        config.kind = serial ? TrackerLinkConfig::Kind::Serial : TrackerLinkConfig::Kind::Pipe;
+        config.device = text.substr(serial ? 7 : 5);
         if (config.device.empty()) {
-            throw Error::atField(origin, textField,
-                                 "'serial:' needs a device, e.g. serial:/dev/ttyUSB0");
+            throw Error::atField(
+                origin, textField,
+                "needs a path, e.g. serial:/dev/ttyUSB0 or pipe:/tmp/markers.fifo");
         }
         return config;
     }
@@ -167,7 +179,7 @@ TrackerLinkConfig trackerLinkFromJson(const nlohmann::json& setting, const std::
         throw Error::atField(origin, textField,
                              "'" + text +
                                  "' is not a tracker address: use tcp://HOST:PORT "
-                                 "(port 1-65535) or serial:/dev/DEVICE");
+                                 "(port 1-65535), serial:/dev/DEVICE or pipe:/PATH");
     }
     config.host = rest.substr(0, colon);
     config.port = port;
@@ -175,6 +187,9 @@ TrackerLinkConfig trackerLinkFromJson(const nlohmann::json& setting, const std::
 }
 
 std::unique_ptr<LineSource> makeTrackerLink(const TrackerLinkConfig& config) {
+    if (config.kind == TrackerLinkConfig::Kind::Pipe) {
+        return makePipeLineSource(config.device);
+    }
     return std::make_unique<QtDeviceLink>(config);
 }
 

@@ -86,6 +86,7 @@ std::optional<MarkerFrame> MarkerStreamParser::parseLine(std::string_view line) 
         }
         names_ = std::move(names);
         hasHeader_ = true;
+        lastTime_.reset();  // a header again: a restarted tracker whose clock starts again
         return std::nullopt;
     }
     if (fields[0] == "triangles") {

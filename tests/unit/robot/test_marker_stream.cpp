@@ -2,12 +2,18 @@
 // waiting for tracked markers to stop moving, and recording a face whose driver measures
 // nothing itself but is paired with a tracker.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <deque>
+#include <filesystem>
 #include <random>
+#include <thread>
 
+#include "facemap/robot/pipe_line_source.hpp"
 #include "facemap/robot/recording.hpp"
 #include "facemap/robot/tracker_stream.hpp"
 #include "sim_robot.hpp"
@@ -409,6 +415,54 @@ TEST(Recording, WithATrackerMeasuresThroughItOnceTheSkinHasSettled) {
     robot.moveTo(jaw);
     const Positions early = tracker.measure().positions - sim.markersAt(jaw);
     EXPECT_GT(early.cwiseAbs().maxCoeff(), 1.0);
+}
+
+}  // namespace
+
+namespace {
+
+// A tracking program writing to a named pipe, stopping, and starting again.
+TEST(PipeLineSource, ReadsAFifoAndGoesOnWhenTheWriterRestarts) {
+    const std::filesystem::path fifo =
+        std::filesystem::temp_directory_path() / ("facemap-markers-" + std::to_string(getpid()));
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    fm::robot::StreamMarkerTracker tracker(fm::robot::makePipeLineSource(fifo.string()), 2.0);
+    EXPECT_EQ(tracker.address(), "pipe:" + fifo.string());
+    auto writeRun = [&](double first) {
+        const int out = open(fifo.c_str(), O_WRONLY);  // blocks until the reader has it open
+        std::string text = "markers a b\n";
+        for (int i = 0; i < 3; ++i) {
+            text += std::to_string(first + i) + " 1 2 3 4 5 " + std::to_string(i) + "\n";
+        }
+        (void)!write(out, text.data(), text.size());
+        close(out);
+    };
+    std::thread writer([&] { writeRun(10.0); });
+    tracker.connect();
+    writer.join();
+    EXPECT_EQ(tracker.markerNames(), (std::vector<std::string>{"a", "b"}));
+    const MarkerFrame frame = tracker.measure();
+    EXPECT_DOUBLE_EQ(frame.time, 12.0);  // the newest of the three
+    EXPECT_DOUBLE_EQ(frame.positions(1, 2), 2.0);
+    // The writer has gone: silence, not a closed connection.
+    fm::robot::StreamMarkerTracker quick(fm::robot::makePipeLineSource(fifo.string()), 0.1);
+    EXPECT_THROW((void)quick.connect(), fm::robot::TrackerTimeout);
+    // Restarted, its clock starts again at 0 after the header: read on.
+    std::thread again([&] { writeRun(0.0); });
+    again.join();
+    const MarkerFrame restarted = tracker.measure();
+    EXPECT_DOUBLE_EQ(restarted.time, 2.0);
+    EXPECT_EQ(tracker.connections(), 1);
+    fm::robot::StreamMarkerTracker missing(fm::robot::makePipeLineSource("/no/such/fifo"), 0.1);
+    try {
+        missing.connect();
+        FAIL();
+    } catch (const fm::Error& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  "marker tracker pipe:/no/such/fifo: cannot open: No such file or directory");
+    }
+    std::filesystem::remove(fifo);
 }
 
 }  // namespace

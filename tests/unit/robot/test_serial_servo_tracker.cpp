@@ -346,6 +346,8 @@ TEST(SerialServoTracker, TrackerSettingErrorsNameTheField) {
     const auto link = linkTo("localhost:5555", 250);
     EXPECT_EQ(link.address(), "tcp://localhost:5555");
     EXPECT_EQ(link.timeoutMs, 250);
+    EXPECT_EQ(fieldOf({{"address", "pipe:"}}), "/tracker/address");
+    EXPECT_EQ(linkTo("pipe:/tmp/markers.fifo", 250).address(), "pipe:/tmp/markers.fifo");
     // No tracker: the driver still cannot measure, and says how to give it one.
     nlohmann::json plain = configFor("/dev/null", "");
     plain.erase("tracker");

@@ -15,8 +15,8 @@
 //                                   "nan nan nan" for a marker the tracker lost
 //
 // Coordinates are in the tracker's unit (millimetres recommended) in the face frame: +Y up,
-// +Z towards the camera, +X towards the viewer's right. A tracker that reconnects sends the
-// header again; the names must not change.
+// +Z towards the camera, +X towards the viewer's right. A tracker that reconnects or restarts
+// sends the header again (its clock may start again there); the names must not change.
 
 #include <chrono>
 #include <memory>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 
 #include "facemap/robot/measured_deformer.hpp"
@@ -42,6 +43,13 @@ AveragedPose measureAveraged(const std::string& who, Measure measureOnce, int sa
     }
     pose.degreesOfFreedom = static_cast<Eigen::Index>(samples - 1) * vertexCount * 3;
     return pose;
+}
+
+// Three significant digits: enough for a user reading a message.
+std::string shortNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
 }
 
 std::string trackerName(const MarkerTracker& tracker) {
@@ -138,19 +146,18 @@ MarkerSettleResult waitForStillMarkers(MarkerTracker& tracker, Clock& clock,
                 const std::string name = static_cast<std::size_t>(movingMarker) < names.size()
                                              ? names[static_cast<std::size_t>(movingMarker)]
                                              : std::to_string(movingMarker);
-                why = ": marker '" + name + "' still moved " +
-                      std::to_string(result.largestChange) + " in " +
-                      std::to_string(frames.back().time - frames.front().time) +
-                      " s of tracker time, above the noise floor " + std::to_string(result.floor);
+                why = ": marker '" + name + "' still moved " + shortNumber(result.largestChange) +
+                      " in " + shortNumber(frames.back().time - frames.front().time) +
+                      " s of tracker time, above the noise floor " + shortNumber(result.floor);
             } else {
-                why = ": not enough frames " + std::to_string(options.span) +
+                why = ": not enough frames " + shortNumber(options.span) +
                       " s of tracker time apart (does the frame time advance?)";
             }
             if (lostFrames > 0) {
                 why += "; " + std::to_string(lostFrames) + " frames had lost markers";
             }
             throw Error::inFile(trackerName(tracker), "the markers did not stop moving within " +
-                                                          std::to_string(options.timeout) + " s" +
+                                                          shortNumber(options.timeout) + " s" +
                                                           why);
         }
     }

@@ -286,8 +286,10 @@ TEST(WaitForStillMarkers, MarkersThatKeepMovingTimeOutNamingTheMarker) {
         FAIL();
     } catch (const fm::Error& error) {
         EXPECT_EQ(error.where().file, "marker tracker sim:approach");
-        EXPECT_NE(error.message().find("did not stop moving within 2.0"), std::string::npos);
-        EXPECT_NE(error.message().find("marker 'lip' still moved"), std::string::npos)
+        EXPECT_NE(
+            error.message().find("did not stop moving within 2 s: marker 'lip' still moved 0.1"),
+            std::string::npos);
+        EXPECT_NE(error.message().find("above the noise floor 0.0"), std::string::npos)
             << error.what();
     }
     EXPECT_GT(clock.now(), 2.0);

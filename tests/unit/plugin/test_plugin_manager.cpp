@@ -17,8 +17,8 @@ namespace {
 const std::filesystem::path kBuildPlugins =
     std::filesystem::path(FACEMAP_BINARY_DIR) / "lib" / "facemap" / "plugins";
 const std::filesystem::path kCandidePlugin = kBuildPlugins / "candide3.so";
-const std::filesystem::path kApi2Plugin =
-    std::filesystem::path(FACEMAP_TEST_PLUGIN_DIR) / "facemap_test_api2_plugin.so";
+const std::filesystem::path kFutureApiPlugin =
+    std::filesystem::path(FACEMAP_TEST_PLUGIN_DIR) / "facemap_test_future_api_plugin.so";
 
 const fm::PluginInfo* findPlugin(const fm::PluginManager& manager, const std::string& id) {
     for (const fm::PluginInfo& info : manager.plugins()) {
@@ -173,18 +173,18 @@ TEST(PluginManager, GarbageLibrariesAreRefusedAndTheOthersStillLoad) {
 }
 
 TEST(PluginManager, PluginOfAnotherApiVersionIsRefusedNamingBothVersions) {
-    ASSERT_TRUE(std::filesystem::is_regular_file(kApi2Plugin)) << kApi2Plugin;
+    ASSERT_TRUE(std::filesystem::is_regular_file(kFutureApiPlugin)) << kFutureApiPlugin;
     fm::PluginManager manager;
-    manager.loadDirectory(kApi2Plugin.parent_path());
+    manager.loadDirectory(kFutureApiPlugin.parent_path());
     manager.loadDirectory(kBuildPlugins);
-    const fm::PluginRefusal* refusal = findRefusal(manager, kApi2Plugin);
+    const fm::PluginRefusal* refusal = findRefusal(manager, kFutureApiPlugin);
     ASSERT_NE(refusal, nullptr);
-    EXPECT_NE(refusal->reason.find("api2-test"), std::string::npos) << refusal->reason;
-    EXPECT_NE(refusal->reason.find("API 2"), std::string::npos) << refusal->reason;
+    EXPECT_NE(refusal->reason.find("future-api-test"), std::string::npos) << refusal->reason;
+    EXPECT_NE(refusal->reason.find("API 99"), std::string::npos) << refusal->reason;
     EXPECT_NE(refusal->reason.find("API " + std::to_string(fm::kPluginApiVersion)),
               std::string::npos)
         << refusal->reason;
-    EXPECT_EQ(findPlugin(manager, "api2-test"), nullptr);
+    EXPECT_EQ(findPlugin(manager, "future-api-test"), nullptr);
     EXPECT_NE(findPlugin(manager, "candide3"), nullptr);  // the others still load
 }
 

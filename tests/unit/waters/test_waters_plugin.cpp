@@ -23,7 +23,7 @@ TEST(WatersPlugin, LoadsAndShipsTheFaceWithItsLabels) {
                                    [](const fm::PluginInfo& p) { return p.id == "waters"; });
     ASSERT_NE(info, manager.plugins().end());
     EXPECT_EQ(info->kind, "face-model");
-    EXPECT_EQ(info->apiVersion, 1);
+    EXPECT_EQ(info->apiVersion, fm::kPluginApiVersion);
     EXPECT_FALSE(info->authors.empty());
 
     const fm::LoadedFace face = manager.loadFace("waters");

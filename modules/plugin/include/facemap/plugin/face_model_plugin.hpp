@@ -19,7 +19,7 @@ namespace fm {
 
 // Bumped on any incompatible change of the plugin interfaces; the manager refuses a plugin
 // whose info.json names another version.
-inline constexpr int kPluginApiVersion = 1;
+inline constexpr int kPluginApiVersion = 2;
 
 class FaceModelPlugin {
 public:

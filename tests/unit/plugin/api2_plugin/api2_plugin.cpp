@@ -1,1 +1,0 @@
-#include "api2_plugin.hpp"

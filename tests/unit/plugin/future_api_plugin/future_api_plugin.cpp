@@ -1,0 +1,1 @@
+#include "future_api_plugin.hpp"

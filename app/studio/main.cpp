@@ -12,6 +12,7 @@
 #include "facemap/plugin/plugin_manager.hpp"
 #include "facemap/ui/face_viewport.hpp"
 #include "facemap/ui/main_window.hpp"
+#include "facemap/ui/robot_panel.hpp"
 
 int main(int argc, char** argv) {
     // VTK's OpenGL backend needs its surface format before any widget exists.
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     fm::ui::MainWindow window(registry);
     window.setResourceDirectory(fm::PluginManager::resourceDirectory());
     window.setInteractive(!batch);
+    fm::ui::attachRobotDock(window, plugins);  // before restoreSettings: the dock has a state
     for (const fm::PluginRefusal& refusal : plugins->refusals()) {
         const QString line = QStringLiteral("plugin %1 refused: %2")
                                  .arg(QString::fromStdString(refusal.file.string()),

@@ -20,3 +20,5 @@ vtk_module_autoinit(TARGETS facemap_ui MODULES ${VTK_LIBRARIES})
 add_library(FaceMap::ui ALIAS facemap_ui)
 # The retarget timeline player (issue 8).
 target_link_libraries(facemap_ui PUBLIC FaceMap::retarget PRIVATE FaceMap::plugin)
+# The Robot dock (issue 7): its header names robot actuators.
+target_link_libraries(facemap_ui PUBLIC FaceMap::robot)

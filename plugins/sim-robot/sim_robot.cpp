@@ -125,6 +125,10 @@ SimRobotConfig simRobotConfigFromJson(const nlohmann::json& config) {
             result.seed = static_cast<unsigned>(number(value, field));
         } else if (key == "timeout") {
             result.timeout = number(value, field);
+        } else if (key == "silent_from") {
+            result.silentFrom = number(value, field);
+        } else if (key == "silent_for") {
+            result.silentFor = number(value, field);
         } else if (key == "real_time") {
             if (!value.is_boolean()) {
                 throw Error::atField("sim-robot config", field, "must be true or false");
@@ -133,7 +137,8 @@ SimRobotConfig simRobotConfigFromJson(const nlohmann::json& config) {
         } else {
             throw Error::atField("sim-robot config", field,
                                  "unknown setting (known: limits, max_speed, servo_speed_factor, "
-                                 "latency, noise, seed, timeout, real_time)");
+                                 "latency, noise, seed, timeout, real_time, silent_from, "
+                                 "silent_for)");
         }
     }
     if (result.latency < 0 || result.noise < 0 || result.timeout <= 0 ||
@@ -150,6 +155,7 @@ SimRobot::SimRobot(SimRobotConfig config) : config_(std::move(config)), random_(
     } else {
         clock_ = std::make_unique<ManualClock>();
     }
+    createdAt_ = clock_->now();
     actuators_ = defaultActuators();
     for (Actuator& a : actuators_) {
         if (const auto found = config_.limits.find(a.name); found != config_.limits.end()) {
@@ -357,7 +363,10 @@ void SimRobot::answerOrTimeOut(const char* what) {
     if (!connected_) {
         throw Error(std::string("sim-robot: not connected (") + what + ")");
     }
-    if (!answering_) {
+    const double now = clock_->now() - createdAt_;
+    const bool silent = config_.silentFor > 0.0 && now >= config_.silentFrom &&
+                        now < config_.silentFrom + config_.silentFor;
+    if (!answering_ || silent) {
         clock_->sleepFor(config_.timeout);
         throw DriverTimeout("sim-robot: no answer to '" + std::string(what) + "' within " +
                             std::to_string(static_cast<int>(config_.timeout * 1000)) + " ms");

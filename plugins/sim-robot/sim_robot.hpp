@@ -28,10 +28,15 @@ struct SimRobotConfig {
     unsigned seed = 1;
     double timeout = 0.5;   // seconds a call waits before a time-out when not answering
     bool realTime = false;  // false: simulated time, sleeps return at once
+    // A robot that stops answering for a while (to try time-outs and recovery): from
+    // silentFrom seconds after it was made, for silentFor seconds (0: it always answers).
+    double silentFrom = 0.0;
+    double silentFor = 0.0;
 };
 
 // Reads {"limits": {"jaw_open": [0, 15]}, "max_speed": {...}, "servo_speed_factor": 1.5,
-// "latency": 0.03, "noise": 0.05, "seed": 1, "timeout": 0.5, "real_time": false}.
+// "latency": 0.03, "noise": 0.05, "seed": 1, "timeout": 0.5, "real_time": false,
+// "silent_from": 0, "silent_for": 0}.
 // Throws fm::Error naming the field.
 [[nodiscard]] SimRobotConfig simRobotConfigFromJson(const nlohmann::json& config);
 
@@ -83,6 +88,7 @@ class SimRobot final : public RobotDriver {
     std::deque<SentTarget> pending_;
     std::vector<SentTarget> sent_;
     double time_ = 0.0;
+    double createdAt_ = 0.0;  // silentFrom counts from here
     bool connected_ = false;
     bool answering_ = true;
     std::mt19937_64 random_;

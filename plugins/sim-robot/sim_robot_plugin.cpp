@@ -15,7 +15,11 @@ std::vector<DriverSetting> SimRobotPlugin::settings() const {
             {"noise", defaults.noise, "std of each measured marker coordinate, mm"},
             {"seed", defaults.seed, "seed of the measurement noise"},
             {"timeout", defaults.timeout, "seconds before a call times out"},
-            {"real_time", defaults.realTime, "false: simulated time (instant)"}};
+            {"real_time", defaults.realTime, "false: simulated time (instant)"},
+            {"silent_from", defaults.silentFrom,
+             "seconds of robot time after which it stops answering (with silent_for)"},
+            {"silent_for", defaults.silentFor,
+             "seconds it does not answer from silent_from (0: it always answers)"}};
 }
 
 std::unique_ptr<robot::RobotDriver> SimRobotPlugin::create(const nlohmann::json& config) const {

@@ -55,3 +55,8 @@ endforeach()
 facemap_gui_test(test_gui_labelling_review SOURCES test_labelling_review.cpp
                  LIBRARIES FaceMap::ui FaceMap::review FaceMap::plugin FaceMap::io FaceMap::fec_io)
 add_dependencies(test_gui_labelling_review candide3 waters)
+
+# Robot faces in the studio (issue 7): driver drop-down, Record, playback, time-outs.
+facemap_gui_test(test_gui_robot_panel SOURCES test_robot_panel.cpp
+                 LIBRARIES FaceMap::ui FaceMap::render FaceMap::plugin)
+add_dependencies(test_gui_robot_panel sim_robot serial_servo candide3)

@@ -30,7 +30,7 @@ nlohmann::json parseConfig(const std::string& text) {
 
 NodeKind robotFaceKind(std::function<std::shared_ptr<const PluginManager>()> plugins) {
     NodeKind kind;
-    kind.id = "robot-face";
+    kind.id = robotFaceKindId;
     kind.title = "Robot face";
     kind.category = "Faces";
     kind.description =
@@ -88,6 +88,8 @@ NodeKind robotFaceKind(std::function<std::shared_ptr<const PluginManager>()> plu
          0.0,
          100.0},
     };
+    kind.settings[0].optionsFrom = robotDriverOptions;
+    kind.settings[0].optionSettingsKey = "config";
     kind.compute = [plugins](const NodeContext& context) {
         const std::shared_ptr<const PluginManager> manager = plugins();
         const std::string id = context.settings.at("driver").get<std::string>();

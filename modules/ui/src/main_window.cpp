@@ -31,6 +31,7 @@
 #include <cerrno>
 #include <csignal>
 #include <iostream>
+#include <optional>
 
 #include "facemap/core/error.hpp"
 #include "facemap/core/face_model.hpp"
@@ -107,7 +108,8 @@ MainWindow::MainWindow(const pipeline::NodeRegistry& registry, QWidget* parent)
                 scene_->setNodeStatus(node, status);
                 const pipeline::Node* loaded = graph_->node(node);
                 if (status.state == NodeState::UpToDate && loaded != nullptr &&
-                    loaded->kind == pipeline::loadFaceKindId) {
+                    (loaded->kind == pipeline::loadFaceKindId ||
+                     loaded->kind == pipeline::robotFaceKindId)) {
                     showFaces();  // the faces appear while the rest of the pipeline runs
                 }
                 if (status.state == NodeState::Failed && runner_->isRunning()) {
@@ -797,10 +799,13 @@ void MainWindow::onRunFinished(bool ok) {
 }
 
 void MainWindow::showFaces() {
-    // The first face-loading node (by id) is the source, the second the target.
-    std::vector<pipeline::PortValue> faces;
+    // The first face-loading node (by id) is the source, the second the target, each in its
+    // slot once it has run; a Robot face node's recording counts as loaded (its sliders move
+    // the measured face).
+    std::vector<std::optional<pipeline::PortValue>> faces;
     for (int id : graph_->nodeIds()) {
-        if (graph_->node(id)->kind != pipeline::loadFaceKindId) {
+        const std::string& kind = graph_->node(id)->kind;
+        if (kind != pipeline::loadFaceKindId && kind != pipeline::robotFaceKindId) {
             continue;
         }
         const auto& outputs = graph_->kindOf(id).outputs;
@@ -808,9 +813,7 @@ void MainWindow::showFaces() {
             if (outputs[static_cast<std::size_t>(port)].type != pipeline::PortType::Face) {
                 continue;
             }
-            if (auto value = runner_->evaluator().output(id, port)) {
-                faces.push_back(*value);
-            }
+            faces.push_back(runner_->evaluator().output(id, port));
         }
     }
     std::vector<FaceParametersPanel::Face> sliderFaces;
@@ -841,11 +844,11 @@ void MainWindow::showFaces() {
             caption->setText(role + ": " + QString::fromUtf8(error.what()));
         }
     };
-    if (!faces.empty()) {
-        show(0, sourceViewport_, sourceCaption_, tr("Source"), faces[0]);
+    if (!faces.empty() && faces[0]) {
+        show(0, sourceViewport_, sourceCaption_, tr("Source"), *faces[0]);
     }
-    if (faces.size() > 1) {
-        show(1, targetViewport_, targetCaption_, tr("Target"), faces[1]);
+    if (faces.size() > 1 && faces[1]) {
+        show(1, targetViewport_, targetCaption_, tr("Target"), *faces[1]);
     }
     parametersPanel_->setFaces(std::move(sliderFaces));
 }

@@ -12,6 +12,7 @@
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <limits>
@@ -262,6 +263,10 @@ void PropertiesPanel::refresh() {
         const QSignalBlocker blocker(field.editor);
         if (node->settings.contains(field.spec.key)) {
             field.show(node->settings[field.spec.key]);
+            if (field.optionBox != nullptr && node->settings[field.spec.key].is_string()) {
+                showOptionSettings(field, node->settings[field.spec.key].get<std::string>(),
+                                   node->settings);
+            }
         }
         field.error->clear();
         field.error->hide();
@@ -290,7 +295,303 @@ void PropertiesPanel::showError(const std::string& key, const QString& message) 
     }
 }
 
+void PropertiesPanel::setOptionSource(const std::string& name, SettingOptionSource source) {
+    optionSources_[name] = std::move(source);
+    rebuild();
+}
+
+QWidget* PropertiesPanel::optionEditor(const QString& key, const QString& optionKey) const {
+    for (const Field& field : fields_) {
+        if (field.spec.key != key.toStdString()) {
+            continue;
+        }
+        for (const Field::OptionEditor& editor : field.optionEditors) {
+            if (editor.key == optionKey.toStdString()) {
+                return editor.widget;
+            }
+        }
+    }
+    return nullptr;
+}
+
+PropertiesPanel::Field* PropertiesPanel::fieldFor(const std::string& key) {
+    for (Field& field : fields_) {
+        if (field.spec.key == key) {
+            return &field;
+        }
+    }
+    return nullptr;
+}
+
+namespace {
+
+nlohmann::json parseObject(const nlohmann::json& text) {
+    if (!text.is_string()) {
+        return nlohmann::json::object();
+    }
+    try {
+        nlohmann::json value = nlohmann::json::parse(text.get<std::string>());
+        return value.is_object() ? value : nlohmann::json::object();
+    } catch (const nlohmann::json::exception&) {
+        return nlohmann::json::object();  // the raw text field shows what is wrong with it
+    }
+}
+
+}  // namespace
+
+PropertiesPanel::Field PropertiesPanel::makeOptionField(const SettingSpec& spec,
+                                                        const SettingOptionSource& source) {
+    Field field;
+    field.spec = spec;
+    field.options = source();
+    const std::string key = spec.key;
+    const QString name = QString::fromStdString(key);
+    auto* box = new QWidget;
+    auto* layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto* combo = new QComboBox(box);
+    combo->setObjectName(name + QStringLiteral("Choice"));
+    for (const SettingOption& option : field.options) {
+        combo->addItem(QString::fromStdString(option.name), QString::fromStdString(option.id));
+        combo->setItemData(combo->count() - 1, QString::fromStdString(option.description),
+                           Qt::ToolTipRole);
+    }
+    layout->addWidget(combo);
+    field.optionAbout = new QLabel(box);
+    field.optionAbout->setObjectName(name + QStringLiteral("About"));
+    field.optionAbout->setWordWrap(true);
+    layout->addWidget(field.optionAbout);
+    field.optionBox = new QWidget(box);
+    field.optionBox->setObjectName(name + QStringLiteral("Settings"));
+    auto* optionLayout = new QVBoxLayout(field.optionBox);
+    optionLayout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(field.optionBox);
+    connect(combo, &QComboBox::activated, this, [this, key, combo](int index) {
+        if (Field* chosen = fieldFor(key)) {
+            commitOption(*chosen, combo->itemData(index).toString().toStdString());
+        }
+    });
+    field.editor = box;
+    field.show = [combo](const nlohmann::json& v) {
+        const QString id = v.is_string() ? QString::fromStdString(v.get<std::string>()) : "";
+        // A name the project gives that no loaded plugin has stays visible, marked missing.
+        for (int i = combo->count() - 1; i >= 0; --i) {
+            if (combo->itemData(i, Qt::UserRole + 1).toBool()) {
+                combo->removeItem(i);
+            }
+        }
+        int index = combo->findData(id);
+        if (index < 0) {
+            combo->addItem(tr("%1 (not loaded)").arg(id), id);
+            index = combo->count() - 1;
+            combo->setItemData(index, true, Qt::UserRole + 1);
+        }
+        combo->setCurrentIndex(index);
+    };
+    return field;
+}
+
+void PropertiesPanel::showOptionSettings(Field& field, const std::string& option,
+                                         const nlohmann::json& node) {
+    const auto found = std::find_if(field.options.begin(), field.options.end(),
+                                    [&](const SettingOption& o) { return o.id == option; });
+    if (found == field.options.end()) {
+        QString known;
+        for (const SettingOption& o : field.options) {
+            known += (known.isEmpty() ? "" : ", ") + QString::fromStdString(o.id);
+        }
+        field.optionAbout->setStyleSheet(QStringLiteral("color: #c62828;"));
+        field.optionAbout->setText(
+            tr("No loaded plugin is called '%1' (loaded: %2). The node fails until you choose "
+               "one of the list.")
+                .arg(QString::fromStdString(option), known.isEmpty() ? tr("none") : known));
+    } else {
+        field.optionAbout->setStyleSheet({});
+        field.optionAbout->setText(QString::fromStdString(found->description));
+    }
+    const nlohmann::json config =
+        field.spec.optionSettingsKey.empty() || !node.contains(field.spec.optionSettingsKey)
+            ? nlohmann::json::object()
+            : parseObject(node[field.spec.optionSettingsKey]);
+    if (option != field.shownOption || field.optionEditors.empty()) {
+        // New editors in a new page; the old page may hold the widget whose signal got here.
+        for (QWidget* page :
+             field.optionBox->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly)) {
+            page->hide();
+            page->deleteLater();
+        }
+        field.optionEditors.clear();
+        field.shownOption = option;
+        auto* page = new QWidget(field.optionBox);
+        field.optionBox->layout()->addWidget(page);
+        auto* form = new QFormLayout(page);
+        form->setContentsMargins(0, 0, 0, 0);
+        form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+        if (found != field.options.end()) {
+            const std::string fieldKey = field.spec.key;
+            for (const SettingOption::Setting& setting : found->settings) {
+                const std::string key = setting.key;
+                const auto send = [this, fieldKey, key](const nlohmann::json& value) {
+                    if (Field* owner = fieldFor(fieldKey)) {
+                        commitOptionSetting(*owner, key, value);
+                    }
+                };
+                Field::OptionEditor editor;
+                editor.key = key;
+                const nlohmann::json& type = setting.defaultValue;
+                if (type.is_boolean()) {
+                    auto* check = new QCheckBox(page);
+                    connect(check, &QCheckBox::toggled, this, [send](bool on) { send(on); });
+                    editor.widget = check;
+                    editor.show = [check](const nlohmann::json& v) {
+                        check->setChecked(v.is_boolean() && v.get<bool>());
+                    };
+                } else if (type.is_number_integer()) {
+                    auto* spin = new QSpinBox(page);
+                    spin->setRange(type.is_number_unsigned() ? 0 : -std::numeric_limits<int>::max(),
+                                   std::numeric_limits<int>::max());
+                    spin->setKeyboardTracking(false);
+                    connect(spin, &QSpinBox::valueChanged, this, [send](int v) { send(v); });
+                    editor.widget = spin;
+                    editor.show = [spin](const nlohmann::json& v) {
+                        if (v.is_number()) {
+                            spin->setValue(v.get<int>());
+                        }
+                    };
+                } else if (type.is_number()) {
+                    auto* spin = new CompactDoubleSpinBox(page);
+                    spin->setDecimals(9);
+                    spin->setRange(-1e12, 1e12);
+                    spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+                    spin->setKeyboardTracking(false);
+                    connect(spin, &QDoubleSpinBox::valueChanged, this,
+                            [send](double v) { send(v); });
+                    editor.widget = spin;
+                    editor.show = [spin](const nlohmann::json& v) {
+                        if (v.is_number()) {
+                            spin->setValue(v.get<double>());
+                        }
+                    };
+                } else if (type.is_string()) {
+                    auto* edit = new QLineEdit(page);
+                    connect(edit, &QLineEdit::editingFinished, this,
+                            [send, edit] { send(edit->text().toStdString()); });
+                    editor.widget = edit;
+                    editor.show = [edit](const nlohmann::json& v) {
+                        edit->setText(v.is_string() ? QString::fromStdString(v.get<std::string>())
+                                                    : QString());
+                    };
+                } else {
+                    // Objects and lists (per-actuator limits, speeds): edited as JSON text.
+                    auto* edit = new QLineEdit(page);
+                    edit->setPlaceholderText(QString::fromStdString(type.dump()));
+                    connect(
+                        edit, &QLineEdit::editingFinished, this, [this, send, edit, fieldKey, key] {
+                            try {
+                                const QString text = edit->text().trimmed();
+                                send(text.isEmpty() ? nlohmann::json::object()
+                                                    : nlohmann::json::parse(text.toStdString()));
+                            } catch (const nlohmann::json::exception& error) {
+                                showError(fieldKey, tr("%1 is not JSON: %2")
+                                                        .arg(QString::fromStdString(key),
+                                                             QString::fromUtf8(error.what())));
+                            }
+                        });
+                    editor.widget = edit;
+                    editor.show = [edit](const nlohmann::json& v) {
+                        edit->setText(QString::fromStdString(v.dump()));
+                    };
+                }
+                editor.widget->setObjectName(QString::fromStdString(key));
+                editor.widget->setToolTip(QString::fromStdString(setting.help));
+                auto* label = new QLabel(QString::fromStdString(key), page);
+                label->setToolTip(QString::fromStdString(setting.help));
+                form->addRow(label, editor.widget);
+                field.optionEditors.push_back(std::move(editor));
+            }
+        }
+    }
+    if (found == field.options.end()) {
+        return;
+    }
+    for (std::size_t i = 0; i < field.optionEditors.size(); ++i) {
+        const Field::OptionEditor& editor = field.optionEditors[i];
+        const QSignalBlocker blocker(editor.widget);
+        editor.show(config.contains(editor.key) ? config[editor.key]
+                                                : found->settings[i].defaultValue);
+    }
+}
+
+void PropertiesPanel::commitOption(const Field& field, const std::string& option) {
+    const pipeline::Node* node = model_.graph().node(node_);
+    if (updating_ || node == nullptr) {
+        return;
+    }
+    const std::string configKey = field.spec.optionSettingsKey;
+    const auto found = std::find_if(field.options.begin(), field.options.end(),
+                                    [&](const SettingOption& o) { return o.id == option; });
+    // Settings the new option does not know would make it refuse the config: keep the rest.
+    nlohmann::json kept = nlohmann::json::object();
+    nlohmann::json config = nlohmann::json::object();
+    if (!configKey.empty() && node->settings.contains(configKey)) {
+        config = parseObject(node->settings[configKey]);
+    }
+    if (found != field.options.end()) {
+        for (const auto& [key, value] : config.items()) {
+            if (std::any_of(found->settings.begin(), found->settings.end(),
+                            [&](const SettingOption::Setting& s) { return s.key == key; })) {
+                kept[key] = value;
+            }
+        }
+    }
+    const std::string key = field.spec.key;
+    model_.undoStack()->beginMacro(tr("Choose %1").arg(QString::fromStdString(option)));
+    commit(key, option);
+    if (!configKey.empty() && kept != config) {
+        commit(configKey, kept.dump());
+    }
+    model_.undoStack()->endMacro();
+}
+
+void PropertiesPanel::commitOptionSetting(const Field& field, const std::string& key,
+                                          const nlohmann::json& value) {
+    const pipeline::Node* node = model_.graph().node(node_);
+    const std::string configKey = field.spec.optionSettingsKey;
+    if (updating_ || node == nullptr || configKey.empty()) {
+        return;
+    }
+    nlohmann::json config =
+        node->settings.contains(configKey) ? parseObject(node->settings[configKey]) : nullptr;
+    if (!config.is_object()) {
+        config = nlohmann::json::object();
+    }
+    const auto option =
+        std::find_if(field.options.begin(), field.options.end(),
+                     [&](const SettingOption& o) { return o.id == field.shownOption; });
+    nlohmann::json defaultValue;
+    if (option != field.options.end()) {
+        for (const SettingOption::Setting& setting : option->settings) {
+            if (setting.key == key) {
+                defaultValue = setting.defaultValue;
+            }
+        }
+    }
+    // A default is left out, so the project keeps only what was changed.
+    if (value == defaultValue) {
+        config.erase(key);
+    } else {
+        config[key] = value;
+    }
+    commit(configKey, config.dump());
+}
+
 PropertiesPanel::Field PropertiesPanel::makeField(const SettingSpec& spec) {
+    if (spec.type == SettingType::String && !spec.optionsFrom.empty()) {
+        const auto source = optionSources_.find(spec.optionsFrom);
+        if (source != optionSources_.end() && source->second) {
+            return makeOptionField(spec, source->second);
+        }
+    }
     Field field;
     field.spec = spec;
     const std::string key = spec.key;

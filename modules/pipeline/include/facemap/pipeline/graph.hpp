@@ -56,6 +56,12 @@ struct SettingSpec {
     std::string help;
     double minimum = -1e300;  // for Number / Integer
     double maximum = 1e300;
+    // String settings whose valid values only the app knows (e.g. "robot-drivers": the loaded
+    // plugins). The graph accepts any text, so a project naming a missing plugin still opens
+    // and its node says what is missing when it runs; editors offer the app's list.
+    std::string optionsFrom{};
+    // The String setting that holds the chosen option's own settings as one JSON object.
+    std::string optionSettingsKey{};
 };
 
 // What a running node sees: its settings, its inputs, progress and cancellation.

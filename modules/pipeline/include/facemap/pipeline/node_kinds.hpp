@@ -31,6 +31,10 @@ void addRetargetNodeKinds(NodeRegistry& registry);
 // The kind that reads a face; its output is what faceModelOf() reads. Port values carry no
 // C++ type, so viewers ask for faces only from kinds known to make them.
 inline constexpr const char* loadFaceKindId = "load-face";
+// The Robot face node's kind; its face output carries the same value as a Load face's.
+inline constexpr const char* robotFaceKindId = "robot-face";
+// SettingSpec::optionsFrom of its driver setting: the loaded robot-driver plugins.
+inline constexpr const char* robotDriverOptions = "robot-drivers";
 
 // What a load-face output carries, for viewers that show it. Throws fm::Error for a value
 // of another port type.

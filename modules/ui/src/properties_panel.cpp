@@ -215,6 +215,7 @@ void PropertiesPanel::rebuild() {
 
     form_ = new QFormLayout;
     form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form_->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock puts fields below
     outer->addLayout(form_);
     title_ = new QLineEdit(content_);
     title_->setObjectName(QStringLiteral("title"));
@@ -351,6 +352,9 @@ PropertiesPanel::Field PropertiesPanel::makeOptionField(const SettingSpec& spec,
     layout->setContentsMargins(0, 0, 0, 0);
     auto* combo = new QComboBox(box);
     combo->setObjectName(name + QStringLiteral("Choice"));
+    // Long plugin names must not widen the dock: the list pops up as wide as it needs.
+    combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    combo->setMinimumContentsLength(12);
     for (const SettingOption& option : field.options) {
         combo->addItem(QString::fromStdString(option.name), QString::fromStdString(option.id));
         combo->setItemData(combo->count() - 1, QString::fromStdString(option.description),
@@ -426,6 +430,7 @@ void PropertiesPanel::showOptionSettings(Field& field, const std::string& option
         field.optionBox->layout()->addWidget(page);
         auto* form = new QFormLayout(page);
         form->setContentsMargins(0, 0, 0, 0);
+        form->setRowWrapPolicy(QFormLayout::WrapLongRows);
         form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
         if (found != field.options.end()) {
             const std::string fieldKey = field.spec.key;

@@ -167,6 +167,9 @@ RobotPanel::RobotPanel(MainWindow& window, std::shared_ptr<const PluginManager> 
     list_ = new QListWidget(this);
     list_->setObjectName(QStringLiteral("robotExpressions"));
     list_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    // Long rows must not squeeze the actuator table: they scroll, their tooltip has them all.
+    list_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+    list_->setMinimumWidth(140);
     list_->setToolTip(
         tr("Mapped expressions from the run's lookup table; select several to "
            "play them in order"));
@@ -187,19 +190,20 @@ RobotPanel::RobotPanel(MainWindow& window, std::shared_ptr<const PluginManager> 
     controls->addWidget(stop_);
     controls->addWidget(hold_);
     controls->addStretch();
-    left->addLayout(controls);
-    body->addLayout(left, 3);
+    body->addLayout(left, 2);
 
     table_ = new QTableWidget(0, 4, this);
     table_->setObjectName(QStringLiteral("robotActuators"));
     table_->setHorizontalHeaderLabels(
         {tr("Actuator"), tr("Limits"), tr("Commanded"), tr("Measured")});
     table_->verticalHeader()->hide();
+    table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
-    body->addWidget(table_, 4);
+    body->addWidget(table_, 5);
     layout->addLayout(body, 1);
+    layout->addLayout(controls);
 
     connect(connect_, &QPushButton::clicked, this, [this] {
         if (connected_) {
@@ -325,7 +329,8 @@ void RobotPanel::showValues(const Eigen::VectorXd& commanded, const Eigen::Vecto
         const QString cells[4] = {
             QString::fromStdString(a.name),
             QStringLiteral("%1 \u2026 %2 %3")
-                .arg(valueText(a.minimum), valueText(a.maximum), QString::fromStdString(a.unit)),
+                .arg(QString::number(a.minimum, 'g', 4), QString::number(a.maximum, 'g', 4),
+                     QString::fromStdString(a.unit)),
             k < commanded.size() ? valueText(commanded[k]) : QStringLiteral("\u2013"),
             k < measured.size() ? valueText(measured[k]) : QStringLiteral("\u2013")};
         for (int column = 0; column < 4; ++column) {

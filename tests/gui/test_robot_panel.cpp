@@ -15,13 +15,14 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
-#include <QTableWidget>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QUndoStack>
 #include <QtTest>
 #include <memory>
 
 #include "facemap/core/face_model.hpp"
+#include "facemap/pipeline/mapping_values.hpp"
 #include "facemap/pipeline/node_kinds.hpp"
 #include "facemap/plugin/plugin_manager.hpp"
 #include "facemap/render/face_scene.hpp"
@@ -81,6 +82,7 @@ class TestRobotPanel : public QObject {
     void recordingFromThePanelShowsTheMeasuredFace();
     void playbackStaysWithinTheLimitsAndSpeeds();
     void aSilentRobotGivesTheTimeOutAndStopReturnsToNeutral();
+    void theRunsLookupTableRowsPlayWithinTheLimits();
 };
 
 void TestRobotPanel::initTestCase() {
@@ -336,6 +338,71 @@ void TestRobotPanel::aSilentRobotGivesTheTimeOutAndStopReturnsToNeutral() {
     QCOMPARE(sent.back().second[jaw], 0.0);
     QVERIFY(sent.front().second[jaw] < reachedBeforeSilence);
     QVERIFY(std::abs(panel.lastMeasured()[jaw]) < 0.05);
+}
+
+void TestRobotPanel::theRunsLookupTableRowsPlayWithinTheLimits() {
+    Studio studio = open();
+    MainWindow& window = *studio.window;
+    RobotPanel& panel = *studio.panel;
+    QSignalSpy finished(&window, &MainWindow::runFinished);
+    window.runPipeline();
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 120000);
+    QVERIFY(finished.first().at(0).toBool());
+
+    // The list is the reviewed lookup table, row for row.
+    int review = 0;
+    for (int id : window.graph().nodeIds()) {
+        review = window.graph().node(id)->kind == "review" ? id : review;
+    }
+    QVERIFY(review != 0);
+    // Held here: changing a setting below drops the evaluator's copy.
+    const auto reviewed = window.runner()->evaluator().output(review, 0);
+    QVERIFY(reviewed.has_value());
+    const auto& table = reviewed->as<fm::pipeline::MappingResult>().table;
+    QCOMPARE(panel.expressions().size(), table.combined.size());
+    QCOMPARE(panel.expressionList()->count(), static_cast<int>(table.combined.size()));
+    int mapped = -1;
+    for (std::size_t row = 0; row < table.combined.size() && mapped < 0; ++row) {
+        QCOMPARE(panel.expressions()[row].label, table.combined[row].source.label);
+        mapped = table.combined[row].target.empty() ? -1 : static_cast<int>(row);
+    }
+    QVERIFY(mapped >= 0);
+
+    // Played on a robot with tighter limits than the one the table was made for.
+    setConfig(window, studio.robotNode,
+              {{"limits",
+                {{"jaw_open", {0, 4}},
+                 {"lip_corner_left", {-5, 5}},
+                 {"lip_corner_right", {-5, 5}},
+                 {"brow_raise_left", {-1, 1}},
+                 {"brow_raise_right", {-1, 1}}}}});
+    // The node needs running again, but the last table's rows stay playable.
+    QVERIFY(!window.runner()->evaluator().output(review, 0).has_value());
+    QCOMPARE(panel.expressionList()->count(), static_cast<int>(table.combined.size()));
+    QSignalSpy jobs(&panel, &RobotPanel::jobFinished);
+    panel.connectRobot();
+    QTRY_COMPARE_WITH_TIMEOUT(jobs.count(), 1, 10000);
+    QVERIFY(jobs.takeFirst().at(0).toBool());
+    panel.expressionList()->item(mapped)->setSelected(true);
+    panel.playSelected();
+    QTRY_COMPARE_WITH_TIMEOUT(jobs.count(), 1, 30000);
+    QVERIFY2(jobs.takeFirst().at(0).toBool(), qPrintable(panel.statusText()));
+    QVERIFY(!panel.sentTargets().empty());
+    const auto& actuators = panel.actuators();
+    for (const auto& [time, target] : panel.sentTargets()) {
+        for (std::size_t a = 0; a < actuators.size(); ++a) {
+            const double value = target[static_cast<Eigen::Index>(a)];
+            QVERIFY2(value >= actuators[a].minimum && value <= actuators[a].maximum,
+                     actuators[a].name.c_str());
+        }
+    }
+    // Each mapped value arrives, clamped.
+    for (const auto& [name, value] : table.combined[static_cast<std::size_t>(mapped)].target) {
+        const int k = actuatorIndex(panel, name);
+        QVERIFY(k >= 0);
+        const auto& a = actuators[static_cast<std::size_t>(k)];
+        QCOMPARE(panel.sentTargets().back().second[k], std::clamp(value, a.minimum, a.maximum));
+    }
 }
 
 QTEST_MAIN(TestRobotPanel)

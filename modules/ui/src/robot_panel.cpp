@@ -535,13 +535,14 @@ void RobotPanel::refreshExpressions() {
             break;
         }
     }
-    std::vector<RobotExpression> rows;
+    // Without a table (a setting changed since the run) the last table's rows stay playable.
     if (table != nullptr) {
+        std::vector<RobotExpression> rows;
         for (const fec::CombinedMapping& entry : table->combined) {
             rows.push_back({entry.source.label, entry.target});
         }
+        setExpressions(std::move(rows));
     }
-    setExpressions(std::move(rows));
     updateButtons();
 }
 
@@ -719,7 +720,7 @@ RobotPanel* attachRobotDock(MainWindow& window, std::shared_ptr<const PluginMana
                      [panel] { panel->refreshExpressions(); });
     // A project with a Robot face node opens with the Robot tab in front.
     QObject::connect(&window.model(), &NodeEditorModel::reset, panel, [panel, dock] {
-        panel->refreshExpressions();
+        panel->setExpressions({});  // another project: the old table is not its table
         if (panel->robotNode() != 0) {
             dock->show();
             dock->raise();

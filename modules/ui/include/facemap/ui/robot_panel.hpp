@@ -83,6 +83,7 @@ class RobotPanel : public QWidget {
     void playSelected();
     void play(const std::vector<int>& rows);
     void stop();
+    // The rows of the run's lookup table (the reviewed one if there is a Review node).
     void refreshExpressions();
 
   signals:

@@ -403,6 +403,37 @@ void TestRobotPanel::theRunsLookupTableRowsPlayWithinTheLimits() {
         const auto& a = actuators[static_cast<std::size_t>(k)];
         QCOMPARE(panel.sentTargets().back().second[k], std::clamp(value, a.minimum, a.maximum));
     }
+
+    // A clip of the source face, retargeted through the table, streamed within the limits and
+    // speeds; a clip of another face's parameters is refused with the reason.
+    QVERIFY(panel.clipButton()->isEnabled());
+    QVERIFY(panel.playClip(QStringLiteral(FACEMAP_RESOURCES "/clips/candide3-talk.csv")));
+    QTRY_COMPARE_WITH_TIMEOUT(jobs.count(), 1, 30000);
+    QVERIFY2(jobs.takeFirst().at(0).toBool(), qPrintable(panel.statusText()));
+    QVERIFY2(panel.statusText().startsWith("Played clip candide3-talk.csv (91 frames"),
+             qPrintable(panel.statusText()));
+    const auto& streamed = panel.sentTargets();
+    QVERIFY(streamed.size() > 50);
+    double largestJaw = 0.0;
+    const int jaw = actuatorIndex(panel, "jaw_open");
+    for (std::size_t s = 0; s < streamed.size(); ++s) {
+        for (std::size_t a = 0; a < actuators.size(); ++a) {
+            const auto k = static_cast<Eigen::Index>(a);
+            const double value = streamed[s].second[k];
+            QVERIFY2(value >= actuators[a].minimum && value <= actuators[a].maximum,
+                     actuators[a].name.c_str());
+            if (s > 0) {
+                const double elapsed = streamed[s].first - streamed[s - 1].first;
+                QVERIFY(std::abs(value - streamed[s - 1].second[k]) <=
+                        actuators[a].maxSpeed * elapsed * (1 + 1e-9) + 1e-12);
+            }
+        }
+        largestJaw = std::max(largestJaw, streamed[s].second[jaw]);
+    }
+    QVERIFY(largestJaw > 0.5);  // the talking clip opens the jaw
+    QVERIFY(!panel.playClip(QStringLiteral(FACEMAP_RESOURCES "/clips/livelinkface-blink.csv")));
+    QVERIFY2(panel.statusText().contains("no channel of the clip is a parameter"),
+             qPrintable(panel.statusText()));
 }
 
 QTEST_MAIN(TestRobotPanel)

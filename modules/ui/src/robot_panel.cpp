@@ -2,6 +2,8 @@
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -19,6 +21,7 @@
 #include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "facemap/core/error.hpp"
@@ -28,6 +31,7 @@
 #include "facemap/pipeline/mapping_values.hpp"
 #include "facemap/pipeline/node_kinds.hpp"
 #include "facemap/plugin/plugin_manager.hpp"
+#include "facemap/retarget/clip.hpp"
 #include "facemap/robot/playback.hpp"
 #include "facemap/robot/safe_robot.hpp"
 #include "facemap/ui/main_window.hpp"
@@ -186,7 +190,13 @@ RobotPanel::RobotPanel(MainWindow& window, std::shared_ptr<const PluginManager> 
     hold_->setSingleStep(0.25);
     hold_->setValue(0.5);
     hold_->setSuffix(tr(" s hold"));
+    clip_ = new QPushButton(tr("Play Clip\u2026"), this);
+    clip_->setObjectName(QStringLiteral("robotClip"));
+    clip_->setToolTip(
+        tr("Retarget a clip of the source face (CSV or glTF) through the lookup "
+           "table and play it on the robot at the clip's times"));
     controls->addWidget(play_);
+    controls->addWidget(clip_);
     controls->addWidget(stop_);
     controls->addWidget(hold_);
     controls->addStretch();
@@ -216,6 +226,7 @@ RobotPanel::RobotPanel(MainWindow& window, std::shared_ptr<const PluginManager> 
     connect(cancel_, &QPushButton::clicked, this, &RobotPanel::cancelRecording);
     connect(play_, &QPushButton::clicked, this, &RobotPanel::playSelected);
     connect(stop_, &QPushButton::clicked, this, &RobotPanel::stop);
+    connect(clip_, &QPushButton::clicked, this, &RobotPanel::chooseClip);
 
     PipelineRunner* runner = window_.runner();
     connect(runner, &PipelineRunner::nodeStatusChanged, this,
@@ -282,6 +293,7 @@ void RobotPanel::updateButtons() {
     cancel_->setEnabled(recording_);
     progress_->setVisible(recording_);
     play_->setEnabled(connected_ && !busy_ && !rows_.empty());
+    clip_->setEnabled(connected_ && !busy_ && mappingTable_ != nullptr);
     stop_->setEnabled(connected_);
 }
 
@@ -496,6 +508,9 @@ void RobotPanel::onRunFinished(bool ok) {
 }
 
 void RobotPanel::setExpressions(std::vector<RobotExpression> rows) {
+    if (rows.empty()) {
+        mappingTable_.reset();  // no rows, no table to retarget clips with
+    }
     rows_ = std::move(rows);
     list_->clear();
     for (const RobotExpression& row : rows_) {
@@ -537,6 +552,19 @@ void RobotPanel::refreshExpressions() {
     }
     // Without a table (a setting changed since the run) the last table's rows stay playable.
     if (table != nullptr) {
+        mappingTable_ = std::make_shared<const fec::MappingTable>(*table);
+        // The faces' ranges, for clips: the first face node is the source, the second the target.
+        std::vector<std::vector<retarget::ParameterRange>> ranges;
+        for (int id : window_.graph().nodeIds()) {
+            const std::string& kind = window_.graph().node(id)->kind;
+            if (kind == pipeline::loadFaceKindId || kind == pipeline::robotFaceKindId) {
+                const auto face = evaluator.output(id, 0);
+                ranges.push_back(face ? retarget::rangesOf(pipeline::faceModelOf(*face))
+                                      : std::vector<retarget::ParameterRange>{});
+            }
+        }
+        sourceRanges_ = ranges.size() > 0 ? ranges[0] : std::vector<retarget::ParameterRange>{};
+        targetRanges_ = ranges.size() > 1 ? ranges[1] : std::vector<retarget::ParameterRange>{};
         std::vector<RobotExpression> rows;
         for (const fec::CombinedMapping& entry : table->combined) {
             rows.push_back({entry.source.label, entry.target});
@@ -645,6 +673,125 @@ void RobotPanel::play(const std::vector<int>& rows) {
             }
         },
         true);
+}
+
+void RobotPanel::chooseClip() {
+    const QString folder =
+        QString::fromStdString((PluginManager::resourceDirectory() / "clips").string());
+    const QString path = QFileDialog::getOpenFileName(this, tr("Clip of the source face"), folder,
+                                                      tr("Clips (*.csv *.gltf *.glb)"));
+    if (!path.isEmpty()) {
+        playClip(path);
+    }
+}
+
+bool RobotPanel::playClip(const QString& path) {
+    if (!connected_) {
+        setStatus(tr("Connect to the robot first"), true);
+        return false;
+    }
+    if (mappingTable_ == nullptr) {
+        setStatus(tr("Run the pipeline first: a clip is retargeted through its lookup table"),
+                  true);
+        return false;
+    }
+    // Retargeted here (it is quick); only the driver calls go to the worker.
+    struct Frame {
+        double time;
+        std::vector<std::pair<std::string, double>> values;
+    };
+    std::vector<Frame> frames;
+    const QString name = QFileInfo(path).fileName();
+    try {
+        const retarget::Clip clip = retarget::readClip(path.toStdString());
+        const retarget::Retargeter retargeter(
+            *mappingTable_, sourceRanges_.empty() ? std::nullopt : std::optional(sourceRanges_),
+            targetRanges_.empty() ? std::nullopt : std::optional(targetRanges_));
+        std::vector<std::string> unmatched;
+        const Eigen::MatrixXd values = retarget::channelsFor(
+            clip, retargeter.sourceParameters(), retargeter.sourceNeutral(), &unmatched);
+        if (unmatched.size() == clip.channels.size()) {
+            throw Error::inFile(path.toStdString(),
+                                "no channel of the clip is a parameter of the source face '" +
+                                    mappingTable_->sourceFace + "'");
+        }
+        const std::vector<std::string>& targets = retargeter.targetParameters();
+        for (int f = 0; f < clip.frameCount(); ++f) {
+            const Eigen::VectorXd pose = retargeter.apply(values.row(f).transpose());
+            Frame frame{clip.times[static_cast<std::size_t>(f)], {}};
+            for (std::size_t t = 0; t < targets.size(); ++t) {
+                frame.values.emplace_back(targets[t], pose[static_cast<Eigen::Index>(t)]);
+            }
+            frames.push_back(std::move(frame));
+        }
+    } catch (const std::exception& error) {
+        setStatus(tr("Cannot play %1: %2").arg(name, QString::fromUtf8(error.what())), true);
+        return false;
+    }
+    if (frames.empty()) {
+        setStatus(tr("%1 has no frames").arg(name), true);
+        return false;
+    }
+    stopRequested_ = false;
+    runJob(
+        tr("Clip"),
+        [this, frames, name](Live& live) {
+            robot::SafeRobot& safe = *live.safe;
+            std::vector<SentTarget> sent;
+            auto lastShown = std::chrono::steady_clock::now();
+            safe.onTarget = [&](double time, const Eigen::VectorXd& target) {
+                sent.emplace_back(time, target);
+                const auto now = std::chrono::steady_clock::now();
+                if (now - lastShown > std::chrono::milliseconds(40)) {
+                    lastShown = now;
+                    QMetaObject::invokeMethod(
+                        this, [this, target] { showValues(target, Eigen::VectorXd()); },
+                        Qt::QueuedConnection);
+                }
+            };
+            const ScopeExit deliver([&] {
+                safe.onTarget = nullptr;
+                QMetaObject::invokeMethod(
+                    this, [this, sent] { sent_ = sent; }, Qt::QueuedConnection);
+            });
+            // Each frame's pose is the goal until the next frame's time; the safety layer
+            // limits every step, so a clip faster than the robot is followed as fast as allowed.
+            constexpr double kTick = 0.02;
+            const double start = safe.clock().now();
+            for (const Frame& frame : frames) {
+                const Eigen::VectorXd pose =
+                    robot::poseFromValues(safe, frame.values, name.toStdString());
+                while (safe.clock().now() - start < frame.time) {
+                    if (stopRequested_) {
+                        throw Cancelled{};
+                    }
+                    safe.clock().sleepFor(kTick);
+                    (void)safe.command(pose);
+                }
+            }
+            const Eigen::VectorXd last =
+                robot::poseFromValues(safe, frames.back().values, name.toStdString());
+            safe.moveTo(last, [this](double, std::string_view) { return !stopRequested_.load(); });
+            const Eigen::VectorXd commanded = safe.lastTarget();
+            const Eigen::VectorXd reached = safe.positions();
+            const double seconds = frames.back().time;
+            const auto count = static_cast<int>(frames.size());
+            QMetaObject::invokeMethod(
+                this,
+                [this, commanded, reached, name, seconds, count] {
+                    measured_ = reached;
+                    showValues(commanded, reached);
+                    setStatus(tr("Played clip %1 (%2 frames, %3 s)")
+                                  .arg(name)
+                                  .arg(count)
+                                  .arg(seconds, 0, 'f', 2),
+                              false);
+                },
+                Qt::QueuedConnection);
+        },
+        true);
+    setStatus(tr("Playing clip %1 (%2 frames)").arg(name).arg(frames.size()), false);
+    return true;
 }
 
 void RobotPanel::stop() {

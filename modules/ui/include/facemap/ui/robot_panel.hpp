@@ -20,6 +20,8 @@
 #include <utility>
 #include <vector>
 
+#include "facemap/fec/mapping_table.hpp"
+#include "facemap/retarget/retargeter.hpp"
 #include "facemap/robot/robot_driver.hpp"
 
 class QComboBox;
@@ -70,6 +72,7 @@ class RobotPanel : public QWidget {
     [[nodiscard]] QPushButton* recordButton() const { return record_; }
     [[nodiscard]] QPushButton* playButton() const { return play_; }
     [[nodiscard]] QPushButton* stopButton() const { return stop_; }
+    [[nodiscard]] QPushButton* clipButton() const { return clip_; }
 
     // The rows to offer (refreshExpressions() takes them from the run's lookup table).
     void setExpressions(std::vector<RobotExpression> rows);
@@ -82,6 +85,11 @@ class RobotPanel : public QWidget {
     // The selected rows, top to bottom, each held for the hold time.
     void playSelected();
     void play(const std::vector<int>& rows);
+    // A clip of the source face (CSV or glTF, fm::retarget), retargeted through the run's
+    // lookup table onto the robot and streamed at the clip's times. False (and the reason in
+    // the status) when there is no table yet or the clip does not fit the source face.
+    bool playClip(const QString& path);
+    void chooseClip();  // asks for the file
     void stop();
     // The rows of the run's lookup table (the reviewed one if there is a Review node).
     void refreshExpressions();
@@ -112,6 +120,10 @@ class RobotPanel : public QWidget {
     bool reconnectAfterRecording_ = false;
     std::vector<robot::Actuator> actuators_;
     std::vector<RobotExpression> rows_;
+    // From the last run, for clips: the table and the two faces' parameter ranges.
+    std::shared_ptr<const fec::MappingTable> mappingTable_;
+    std::vector<retarget::ParameterRange> sourceRanges_;
+    std::vector<retarget::ParameterRange> targetRanges_;
     std::vector<SentTarget> sent_;
     Eigen::VectorXd measured_;
 
@@ -125,6 +137,7 @@ class RobotPanel : public QWidget {
     QDoubleSpinBox* hold_ = nullptr;
     QPushButton* play_ = nullptr;
     QPushButton* stop_ = nullptr;
+    QPushButton* clip_ = nullptr;
     QTableWidget* table_ = nullptr;
 };
 

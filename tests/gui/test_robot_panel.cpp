@@ -198,14 +198,24 @@ void TestRobotPanel::recordingFromThePanelShowsTheMeasuredFace() {
     Studio studio = open();
     MainWindow& window = *studio.window;
     RobotPanel& panel = *studio.panel;
+    // Connected first: Record lets go of the robot, records, then connects again.
+    QSignalSpy jobs(&panel, &RobotPanel::jobFinished);
+    panel.connectRobot();
+    QTRY_COMPARE_WITH_TIMEOUT(jobs.count(), 1, 10000);
+    QVERIFY(panel.isConnected());
     QSignalSpy finished(&window, &MainWindow::runFinished);
     QVERIFY(panel.recordButton()->isEnabled());
     panel.recordButton()->click();
     QVERIFY(panel.isRecording());
+    QVERIFY(!panel.isConnected());
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(panel.isConnected(), 10000);
     QVERIFY(finished.first().at(0).toBool());
     QVERIFY(!panel.isRecording());
-    QVERIFY2(panel.statusText().startsWith("Recorded "), qPrintable(panel.statusText()));
+    QVERIFY2(panel.statusText().startsWith("Connected to sim-robot: 9 actuators, ready. "
+                                           "Recorded 36 measured expressions of sim-robot (302 "
+                                           "markers)"),
+             qPrintable(panel.statusText()));
 
     // The node's output is the recording; the target viewport shows it, marker for marker.
     const auto& evaluator = window.runner()->evaluator();
@@ -216,7 +226,6 @@ void TestRobotPanel::recordingFromThePanelShowsTheMeasuredFace() {
     QCOMPARE(markers, 302);
     QCOMPARE(face.vertexCount(), markers);
     QCOMPARE(window.targetViewport()->scene().vertexCount(), markers);
-    QVERIFY(panel.statusText().contains("302 markers"));
 
     // Its sliders move the measured face: jaw_open at its maximum = the measured deformer's.
     fm::ui::FaceParametersPanel* sliders = window.parametersPanel();

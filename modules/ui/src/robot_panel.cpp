@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "facemap/core/error.hpp"
 #include "facemap/core/expression.hpp"
@@ -420,8 +421,11 @@ void RobotPanel::connectRobot() {
                     connected_ = true;
                     measured_ = positions;
                     showValues(target, positions);
+                    // A note from before (the recording that just ended) stays in view.
+                    const QString note = std::exchange(noteAfterConnect_, QString());
                     setStatus(
-                        tr("Connected to %1: %2 actuators, ready").arg(name).arg(actuators.size()),
+                        tr("Connected to %1: %2 actuators, ready").arg(name).arg(actuators.size()) +
+                            (note.isEmpty() ? QString() : QStringLiteral(". ") + note),
                         false);
                     emit connectedChanged(true);
                     updateButtons();
@@ -452,19 +456,31 @@ void RobotPanel::disconnectRobot() {
 
 void RobotPanel::record() {
     const int node = robotNode();
-    if (node == 0 || window_.runner()->isRunning()) {
+    if (node == 0 || window_.runner()->isRunning() || recording_) {
         return;
-    }
-    // The node opens the device itself: the panel lets go of it first.
-    reconnectAfterRecording_ = connected_;
-    if (connected_) {
-        disconnectRobot();
     }
     recording_ = true;
     progress_->setValue(0);
     setStatus(tr("Recording through the Robot face node\u2026"), false);
     updateButtons();
-    window_.runTo(node);
+    // The node opens the device itself: the panel lets go of it first, then the run starts.
+    reconnectAfterRecording_ = connected_;
+    if (!connected_) {
+        startRecordingRun();
+        return;
+    }
+    auto once = std::make_shared<QMetaObject::Connection>();
+    *once = connect(this, &RobotPanel::connectedChanged, this, [this, once](bool on) {
+        if (!on) {
+            QObject::disconnect(*once);
+            startRecordingRun();
+        }
+    });
+    disconnectRobot();
+}
+
+void RobotPanel::startRecordingRun() {
+    window_.runTo(robotNode());
     if (!window_.runner()->isRunning()) {
         recording_ = false;  // the run did not start (the window said why)
         updateButtons();
@@ -490,12 +506,14 @@ void RobotPanel::onRunFinished(bool ok) {
         const auto expressions = evaluator.output(node, 1);
         if (face && expressions) {
             const FaceModel& model = pipeline::faceModelOf(*face);
-            setStatus(tr("Recorded %1 measured expressions of %2 (%3 markers); the pipeline "
-                         "continues from this recording")
-                          .arg(expressions->as<ExpressionSet>().size())
-                          .arg(QString::fromStdString(model.name))
-                          .arg(model.vertexCount()),
-                      false);
+            const QString recorded = tr("Recorded %1 measured expressions of %2 (%3 markers); "
+                                        "the pipeline continues from this recording")
+                                         .arg(expressions->as<ExpressionSet>().size())
+                                         .arg(QString::fromStdString(model.name))
+                                         .arg(model.vertexCount());
+            setStatus(recorded, false);
+            window_.appendLog(tr("Robot: %1").arg(recorded));
+            noteAfterConnect_ = reconnectAfterRecording_ ? recorded : QString();
         }
     } else if (evaluator.status(node).state != pipeline::NodeState::Failed) {
         setStatus(tr("Recording cancelled"), false);

@@ -179,3 +179,31 @@ TEST(Playback, TableValuesBeyondTheLimitsAreClampedAndReported) {
 }
 
 }  // namespace
+
+// The config's silent window (what the studio's tests use): silent_from seconds after the
+// driver was made it stops answering for silent_for seconds, then answers again.
+TEST(SimRobot, SilentWindowFromTheConfigTimesOutThenAnswers) {
+    const SimRobotConfig config = fm::robot::simRobotConfigFromJson(
+        nlohmann::json{{"silent_from", 0.5}, {"silent_for", 1.0}, {"timeout", 0.25}});
+    EXPECT_EQ(config.silentFrom, 0.5);
+    EXPECT_EQ(config.silentFor, 1.0);
+    SimRobot sim(config);
+    sim.connect();
+    sim.clock().sleepFor(0.49);
+    EXPECT_NO_THROW((void)sim.readPositions());
+    sim.clock().sleepFor(0.02);  // 0.51 s: silent
+    EXPECT_THROW((void)sim.readPositions(), fm::robot::DriverTimeout);
+    EXPECT_NEAR(sim.clock().now(), 0.76, 1e-9);  // the call waited its time-out
+    sim.clock().sleepFor(0.73);                  // 1.49 s: still silent
+    EXPECT_THROW((void)sim.moving(), fm::robot::DriverTimeout);
+    sim.clock().sleepFor(0.01);  // 1.75 s: past 1.5, it answers
+    EXPECT_NO_THROW((void)sim.readPositions());
+    // Unknown keys still name the known ones, silent_* among them.
+    try {
+        (void)fm::robot::simRobotConfigFromJson(nlohmann::json{{"silence", 1}});
+        FAIL() << "an unknown key must be refused";
+    } catch (const fm::Error& error) {
+        EXPECT_NE(std::string(error.what()).find("silent_from, silent_for"), std::string::npos)
+            << error.what();
+    }
+}

@@ -108,6 +108,7 @@ class RobotPanel : public QWidget {
     void showValues(const Eigen::VectorXd& commanded, const Eigen::VectorXd& measured);
     void updateButtons();
     void onRunFinished(bool ok);
+    void startRecordingRun();
 
     MainWindow& window_;
     std::shared_ptr<const PluginManager> plugins_;
@@ -118,6 +119,7 @@ class RobotPanel : public QWidget {
     bool connected_ = false;
     bool recording_ = false;
     bool reconnectAfterRecording_ = false;
+    QString noteAfterConnect_;
     std::vector<robot::Actuator> actuators_;
     std::vector<RobotExpression> rows_;
     // From the last run, for clips: the table and the two faces' parameter ranges.

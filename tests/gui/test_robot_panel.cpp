@@ -100,6 +100,8 @@ TestRobotPanel::Studio TestRobotPanel::open() {
     Studio studio;
     studio.window = std::make_unique<MainWindow>(*registry_);
     studio.window->setInteractive(false);
+    // A shipped example's run writes under the application's data folder, not the resources.
+    studio.window->setResourceDirectory(FACEMAP_RESOURCES);
     studio.panel = fm::ui::attachRobotDock(*studio.window, plugins_);
     studio.window->show();
     if (!studio.window->openProject(kProject)) {
@@ -357,6 +359,7 @@ void TestRobotPanel::theRunsLookupTableRowsPlayWithinTheLimits() {
     window.runPipeline();
     QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 120000);
     QVERIFY(finished.first().at(0).toBool());
+    QVERIFY(!QDir(FACEMAP_RESOURCES "/pipelines/candide3-to-sim-robot-output").exists());
 
     // The list is the reviewed lookup table, row for row.
     int review = 0;

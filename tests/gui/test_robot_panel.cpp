@@ -247,6 +247,27 @@ void TestRobotPanel::recordingFromThePanelShowsTheMeasuredFace() {
     QVERIFY((expected - face.neutral.vertices).cwiseAbs().maxCoeff() > 1.0);  // it opens
     QTRY_VERIFY((window.targetViewport()->scene().positions() - expected).cwiseAbs().maxCoeff() <
                 1e-5);
+
+    // Playing a pose: the recorded face follows what the robot reports.
+    panel.setExpressions({{"half jaw, smile", {{"jaw_open", 10.0}, {"lip_corner_left", 15.0}}}});
+    QTRY_VERIFY(!panel.isBusy());
+    const int jobsBefore = static_cast<int>(jobs.count());
+    panel.play({0});
+    QTRY_COMPARE_WITH_TIMEOUT(static_cast<int>(jobs.count()), jobsBefore + 1, 30000);
+    QVERIFY2(jobs.last().at(0).toBool(), qPrintable(panel.statusText()));
+    const int jawActuator = actuatorIndex(panel, "jaw_open");
+    const int cornerActuator = actuatorIndex(panel, "lip_corner_left");
+    QVERIFY(std::abs(panel.lastMeasured()[jawActuator] - 10.0) < 0.05);
+    int corner = -1;
+    for (int p = 0; p < face.parameterCount(); ++p) {
+        corner =
+            face.parameters[static_cast<std::size_t>(p)].name == "lip_corner_left" ? p : corner;
+    }
+    QTRY_VERIFY(std::abs(sliders->values(0)[jaw] - panel.lastMeasured()[jawActuator]) < 1e-12 &&
+                !sliders->isDeforming());
+    QCOMPARE(sliders->values(0)[corner], panel.lastMeasured()[cornerActuator]);
+    const fm::Positions held = face.deform(sliders->values(0));
+    QTRY_VERIFY((window.targetViewport()->scene().positions() - held).cwiseAbs().maxCoeff() < 1e-5);
 }
 
 void TestRobotPanel::playbackStaysWithinTheLimitsAndSpeeds() {

@@ -35,6 +35,7 @@
 #include "facemap/retarget/clip.hpp"
 #include "facemap/robot/playback.hpp"
 #include "facemap/robot/safe_robot.hpp"
+#include "facemap/ui/face_parameters_panel.hpp"
 #include "facemap/ui/main_window.hpp"
 #include "facemap/ui/node_editor_model.hpp"
 #include "facemap/ui/pipeline_runner.hpp"
@@ -681,6 +682,7 @@ void RobotPanel::play(const std::vector<int>& rows) {
                     this,
                     [this, label, count, clamped, reached] {
                         measured_ = reached;
+                        emit poseReached(reached);
                         setStatus(clamped.isEmpty()
                                       ? tr("Played %1 (%2)").arg(label, count)
                                       : tr("Played %1 (%2); clamped to the limits: %3")
@@ -798,6 +800,7 @@ bool RobotPanel::playClip(const QString& path) {
                 this,
                 [this, commanded, reached, name, seconds, count] {
                     measured_ = reached;
+                    emit poseReached(reached);
                     showValues(commanded, reached);
                     setStatus(tr("Played clip %1 (%2 frames, %3 s)")
                                   .arg(name)
@@ -862,6 +865,7 @@ void RobotPanel::stop() {
                 this,
                 [this, neutral, reached] {
                     measured_ = reached;
+                    emit poseReached(reached);
                     showValues(neutral, reached);
                     setStatus(tr("At neutral"), false);
                 },
@@ -891,6 +895,33 @@ RobotPanel* attachRobotDock(MainWindow& window, std::shared_ptr<const PluginMana
             dock->raise();
         }
     });
+    // The recorded face follows the robot: after each pose its sliders take the positions the
+    // robot reported, so the target viewport shows the measured face as the robot holds it.
+    QObject::connect(
+        panel, &RobotPanel::poseReached, &window,
+        [&window, panel](const Eigen::VectorXd& positions) {
+            const auto recorded = window.runner()->evaluator().output(panel->robotNode(), 0);
+            if (!recorded || positions.size() != std::ssize(panel->actuators())) {
+                return;  // not recorded yet (or a setting changed since)
+            }
+            const FaceModel& model = pipeline::faceModelOf(*recorded);
+            FaceParametersPanel* sliders = window.parametersPanel();
+            for (int f = 0; f < sliders->faceCount(); ++f) {
+                if (sliders->face(f).model != &model) {
+                    continue;
+                }
+                sliders->setCurrentFace(f);
+                const auto& actuators = panel->actuators();
+                for (std::size_t a = 0; a < actuators.size(); ++a) {
+                    for (int p = 0; p < model.parameterCount(); ++p) {
+                        if (model.parameters[static_cast<std::size_t>(p)].name ==
+                            actuators[a].name) {
+                            sliders->setValue(p, positions[static_cast<Eigen::Index>(a)]);
+                        }
+                    }
+                }
+            }
+        });
     // The driver drop-down: the loaded robot-driver plugins with their own settings.
     window.properties()->setOptionSource(pipeline::robotDriverOptions, [plugins] {
         std::vector<SettingOption> options;

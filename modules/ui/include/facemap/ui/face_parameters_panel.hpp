@@ -42,6 +42,9 @@ class FaceParametersPanel : public QWidget {
     // model) to one shown before keeps its values.
     void setFaces(std::vector<Face> faces);
     [[nodiscard]] int faceCount() const { return static_cast<int>(faces_.size()); }
+    [[nodiscard]] const Face& face(int index) const {
+        return faces_.at(static_cast<std::size_t>(index));
+    }
     void setCurrentFace(int face);
     [[nodiscard]] int currentFace() const { return current_; }
 

@@ -99,6 +99,8 @@ class RobotPanel : public QWidget {
     void connectedChanged(bool connected);
     // A job on the robot ended (connect, play, stop); ok false when it failed.
     void jobFinished(bool ok);
+    // The positions the robot reported once a pose was reached, one per actuator.
+    void poseReached(const Eigen::VectorXd& positions);
 
   private:
     struct Live;

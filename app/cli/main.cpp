@@ -4,6 +4,9 @@
 
 #include "cli_context.hpp"
 #include "facemap/core/error.hpp"
+#ifdef FACEMAP_HAVE_REVIEW_IMAGES
+#include "facemap/review/report_images.hpp"
+#endif
 
 int main(int argc, char** argv) {
     CLI::App app{"FaceMap: facial expression cloning with fuzzy membership functions", "facemap"};
@@ -28,6 +31,7 @@ int main(int argc, char** argv) {
 #endif
 #ifdef FACEMAP_HAVE_REVIEW_IMAGES
     fm::cli::addReportCommand(app, context);
+    fm::review::installExportReport();  // Export nodes of `facemap run` write report.html too
 #endif
 
     try {

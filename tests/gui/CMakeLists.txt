@@ -55,3 +55,8 @@ endforeach()
 facemap_gui_test(test_gui_labelling_review SOURCES test_labelling_review.cpp
                  LIBRARIES FaceMap::ui FaceMap::review FaceMap::plugin FaceMap::io FaceMap::fec_io)
 add_dependencies(test_gui_labelling_review candide3 waters)
+
+# Two runs' pair grids side by side; labelling without a run; the brush circle; a narrow dock.
+facemap_gui_test(test_gui_review_compare SOURCES test_review_compare.cpp
+                 LIBRARIES FaceMap::ui FaceMap::review FaceMap::plugin FaceMap::io FaceMap::fec_io)
+add_dependencies(test_gui_review_compare candide3 waters)

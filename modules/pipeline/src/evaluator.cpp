@@ -136,7 +136,46 @@ std::vector<Evaluator::Step> Evaluator::plan(const std::vector<NodeId>& targets)
     return steps;
 }
 
+namespace {
+
+// What a computing node may read of its upstream: the plan's copies of kinds and connections
+// (never the graph, which the caller may be editing) and the cache's outputs.
+class PlanView final : public PipelineView {
+public:
+    PlanView(const Evaluator& evaluator, std::map<NodeId, const NodeKind*> kinds,
+             std::map<NodeId, std::vector<std::optional<Connection>>> inputs)
+        : evaluator_(evaluator), kinds_(std::move(kinds)), inputs_(std::move(inputs)) {}
+    std::string kindOf(NodeId node) const override {
+        const auto found = kinds_.find(node);
+        return found == kinds_.end() ? std::string() : found->second->id;
+    }
+    std::optional<Connection> inputConnection(NodeId node, int port) const override {
+        const auto found = inputs_.find(node);
+        if (found == inputs_.end() || port < 0 || port >= std::ssize(found->second)) {
+            return std::nullopt;
+        }
+        return found->second[static_cast<std::size_t>(port)];
+    }
+    std::optional<PortValue> output(NodeId node, int port) const override {
+        return kinds_.count(node) != 0 ? evaluator_.output(node, port) : std::nullopt;
+    }
+
+private:
+    const Evaluator& evaluator_;
+    std::map<NodeId, const NodeKind*> kinds_;
+    std::map<NodeId, std::vector<std::optional<Connection>>> inputs_;
+};
+
+}  // namespace
+
 bool Evaluator::execute(const std::vector<Step>& steps, const RunOptions& options) {
+    std::map<NodeId, const NodeKind*> kinds;
+    std::map<NodeId, std::vector<std::optional<Connection>>> connections;
+    for (const Step& step : steps) {
+        kinds[step.id] = step.kind;
+        connections[step.id] = step.inputs;
+    }
+    const PlanView view(*this, std::move(kinds), std::move(connections));
     bool allOk = true;
     std::set<NodeId> blocked;  // failed or downstream of a failure
     for (const Step& step : steps) {
@@ -187,8 +226,14 @@ bool Evaluator::execute(const std::vector<Step>& steps, const RunOptions& option
                 options.onEvent(id, topic, data);
             }
         };
-        NodeContext context{step.settings, inputs, progress, options.outputDirectory,
-                            options.log ? options.log : [](const std::string&) {}, publish};
+        NodeContext context{step.settings,
+                            inputs,
+                            progress,
+                            options.outputDirectory,
+                            options.log ? options.log : [](const std::string&) {},
+                            publish,
+                            step.id,
+                            &view};
         try {
             std::vector<PortValue> outputs = step.kind->compute(context);
             if (outputs.size() != step.kind->outputs.size()) {

@@ -9,6 +9,7 @@
 #include "facemap/core/error.hpp"
 #include "facemap/fec/mapping_table_io.hpp"
 #include "facemap/io/documents.hpp"
+#include "facemap/pipeline/export_report.hpp"
 #include "facemap/pipeline/mapping_values.hpp"
 #include "facemap/pipeline/node_kinds.hpp"
 #include "facemap/plugin/plugin_manager.hpp"
@@ -213,8 +214,13 @@ NodeKind trainingKind() {
             const training::RegionMappingObjective objective(problem);
             training::SwarmTrainer trainer(objective, options);
             trainer.setThreads(context.settings.at("threads").get<int>());
+            TrainingHistory& history = result.history[problem.regionName()];
             const auto observer = [&](const training::TrainingState& state) {
                 const training::IterationRecord& record = state.history.back();
+                history.iterations.push_back(static_cast<double>(record.iteration));
+                history.best.push_back(
+                    *std::min_element(record.swarmBest.begin(), record.swarmBest.end()));
+                history.median.push_back(record.median);
                 context.publish("training", {{"region", problem.regionName()},
                                              {"iteration", record.iteration},
                                              {"swarmBest", record.swarmBest},
@@ -337,7 +343,9 @@ NodeKind exportKind() {
     kind.id = "export";
     kind.title = "Export";
     kind.category = "Results";
-    kind.description = "Writes the reviewed lookup table as JSON and CSV (atomically).";
+    kind.description =
+        "Writes the reviewed lookup table as JSON and CSV (atomically) and, with Report on, "
+        "report.html with the fitness charts, the tables and a PNG of every mapping pair.";
     kind.inputs = {{"review", PortType::Review}};
     kind.outputs = {};
     kind.settings = {
@@ -345,6 +353,8 @@ NodeKind exportKind() {
          "Where to write; empty: the run's output folder"},
         {"name", "File name", SettingType::String, "mapping", {}, "Without extension"},
         {"csv", "Also CSV", SettingType::Boolean, true, {}, ""},
+        {"report", "Report", SettingType::Boolean, true, {},
+         "report.html, fitness charts and pairs/REGION-NNN.png beside the table"},
     };
     kind.compute = [](const NodeContext& context) {
         const auto& result = context.inputs.at(0)->as<MappingResult>();
@@ -365,6 +375,21 @@ NodeKind exportKind() {
             const auto csv = folder / (name + ".csv");
             fec::saveMappingTableCsv(csv, result.table);
             context.log("wrote " + csv.string());
+        }
+        // Projects written before the setting existed get the report too.
+        const bool report =
+            !context.settings.contains("report") || context.settings.at("report").get<bool>();
+        if (report) {
+            const ExportReportWriter writer = exportReportWriter();
+            if (!writer) {
+                context.log("no report: this program has no renderer for the pair images");
+            } else {
+                const ExportReportRequest request{result,           folder, name, context.node,
+                                                  context.upstream, context.progress,
+                                                  context.log};
+                const std::filesystem::path page = writer(request);
+                context.log("wrote " + page.string());
+            }
         }
         return std::vector<PortValue>{};
     };

@@ -25,6 +25,58 @@ void imageFigures(std::ostringstream& html, const std::vector<ReportImage>& imag
     html << "</div>\n";
 }
 
+std::string partsCells(const std::optional<fec::FitnessParts>& parts) {
+    if (!parts) {
+        return "<td colspan=\"4\">not mapped</td>";
+    }
+    return "<td class=\"num\">" + fixed(parts->fitness) + "</td><td class=\"num\">" +
+           std::to_string(parts->nRestored) + " of " + std::to_string(parts->m1) +
+           "</td><td class=\"num\">" + std::to_string(parts->m2) + " of " +
+           std::to_string(parts->nEb) + "</td><td class=\"num\">" +
+           std::to_string(parts->failedForward) + "</td>";
+}
+
+std::string targetCell(bool listed, const std::optional<fec::ExpressionRef>& target) {
+    if (!listed) {
+        return "(not in this run)";
+    }
+    return target ? describeExpression(*target) : "failed";
+}
+
+void comparisonSection(std::ostringstream& html, const ReportComparison& comparison) {
+    html << "<h2 id=\"compare\">Side by side with " << escapeHtml(comparison.caption)
+         << "</h2>\n<p>This run's targets beside the other run's for the same source "
+            "expressions; rows where they differ are highlighted.</p>\n";
+    for (std::size_t r = 0; r < comparison.regions.size(); ++r) {
+        const RegionPairComparison& region = comparison.regions[r];
+        html << "<h3>" << escapeHtml(region.region) << ": " << region.differing() << " of "
+             << region.rows.size() << " rows differ</h3>\n";
+        html << "<table class=\"compare-numbers\"><tr><th>Run</th><th>Fitness</th>"
+             << "<th>Restored</th><th>Unique targets</th><th>Failed forward</th></tr>\n"
+             << "<tr><td>this run</td>" << partsCells(region.first) << "</tr>\n"
+             << "<tr><td>" << escapeHtml(comparison.caption) << "</td>" << partsCells(region.second)
+             << "</tr>\n</table>\n";
+        html << "<table class=\"compare\" data-region=\"" << escapeHtml(region.region)
+             << "\">\n<tr><th>Source</th><th>This run</th><th>Other run</th><th>Source | this | "
+                "other</th></tr>\n";
+        const std::vector<std::string>* images =
+            r < comparison.rowImages.size() ? &comparison.rowImages[r] : nullptr;
+        for (std::size_t k = 0; k < region.rows.size(); ++k) {
+            const PairComparisonRow& row = region.rows[k];
+            html << "<tr" << (row.differs ? " class=\"differs\"" : "") << "><td>"
+                 << escapeHtml(row.source.label) << "</td><td>"
+                 << escapeHtml(targetCell(row.inFirst, row.first)) << "</td><td>"
+                 << escapeHtml(targetCell(row.inSecond, row.second)) << "</td><td>";
+            if (images != nullptr && k < images->size() && !(*images)[k].empty()) {
+                html << "<img src=\"" << escapeHtml((*images)[k]) << "\" alt=\""
+                     << escapeHtml(row.source.label) << "\">";
+            }
+            html << "</td></tr>\n";
+        }
+        html << "</table>\n";
+    }
+}
+
 }  // namespace
 
 std::string escapeHtml(const std::string& text) {
@@ -64,6 +116,7 @@ std::string htmlReport(const fec::MappingTable& table, const ReportContent& cont
          << "th,td{border:1px solid #bbb;padding:3px 8px;text-align:left}"
          << "th{background:#eee}td.num{text-align:right}"
          << "tr.override td{background:#fff3c4}tr.failed td{color:#a00}"
+         << "tr.differs td{background:#ffd9d0}"
          << ".images{display:flex;flex-wrap:wrap;gap:8px}"
          << "figure{margin:0}figcaption{font-size:85%;text-align:center}"
          << "img{max-width:100%}\n</style>\n</head>\n<body>\n";
@@ -153,7 +206,11 @@ std::string htmlReport(const fec::MappingTable& table, const ReportContent& cont
              << escapeHtml(row.target.empty() ? "(no mapping)" : describeValues(row.target))
              << "</td><td>" << escapeHtml(regions) << "</td></tr>\n";
     }
-    html << "</table>\n</body>\n</html>\n";
+    html << "</table>\n";
+    if (content.comparison) {
+        comparisonSection(html, *content.comparison);
+    }
+    html << "</body>\n</html>\n";
     return html.str();
 }
 

@@ -1,10 +1,13 @@
 #include "facemap/review/report_images.hpp"
 
+#include <cctype>
 #include <cstdio>
+#include <exception>
 #include <memory>
 
 #include "facemap/core/error.hpp"
 #include "facemap/fec/mapping_table_io.hpp"
+#include "facemap/pipeline/export_report.hpp"
 #include "facemap/render/face_scene.hpp"
 #include "facemap/render/offscreen.hpp"
 #include "facemap/report/plots.hpp"
@@ -40,41 +43,28 @@ std::string safeName(const std::string& text) {
     return out;
 }
 
-}  // namespace
-
-render::Image renderPair(render::OffscreenRenderer& renderer, const ReviewSources& sources,
-                         const fec::MappingPair& pair, bool restored, int cellWidth,
-                         int cellHeight) {
-    const FaceModel* sourceFace = sources.sourceModel();
-    const FaceModel* targetFace = sources.targetModel();
-    const ExpressionSet* sourceSet = sources.sourceExpressions();
-    const ExpressionSet* targetSet = sources.targetExpressions();
-    if (!sourceFace || !targetFace || !sourceSet || !targetSet || !pair.target) {
-        throw Error::inFile("review",
-                            "a pair image needs both faces, both expression sets "
-                            "and a mapped pair");
+// The neutral face with a caption only, for a target that failed or is not in the set.
+std::unique_ptr<render::FaceScene> captionScene(const FaceModel& face, const RegionSet* regions,
+                                                const std::string& caption) {
+    auto scene = std::make_unique<render::FaceScene>();
+    scene->setMesh(face.neutral);
+    if (regions != nullptr && regions->vertexCount == face.vertexCount()) {
+        scene->setRegionColours(*regions);
     }
-    auto top = expressionScene(*sourceFace, *sourceSet, sources.sourceRegions(), pair.source,
-                               describeExpression(pair.source) + (restored ? "  (restored)" : ""));
-    auto bottom = expressionScene(*targetFace, *targetSet, sources.targetRegions(), *pair.target,
-                                  describeExpression(*pair.target));
-    return renderer.renderGrid({top.get(), bottom.get()}, 1, cellWidth, cellHeight);
+    scene->setCaption(caption, 13);
+    return scene;
 }
 
-ExportSummary writeReviewExport(const ReviewSources& sources, const TrainingCurves& curves,
-                                const std::filesystem::path& folder, const std::string& name) {
-    const fec::MappingTable& table = sources.mapping().table;
-    ExportSummary summary;
-    std::filesystem::create_directories(folder / "pairs");
-    ReportContent content;
-    content.overrides = sources.mapping().overrides;
+void checkProgress(const ProgressCallback& progress, double fraction, const std::string& what) {
+    if (progress && !progress(fraction, what)) {
+        throw Cancelled{};
+    }
+}
 
-    fec::saveMappingTable(folder / (name + ".json"), table);
-    fec::saveMappingTableCsv(folder / (name + ".csv"), table);
-    content.files = {name + ".json", name + ".csv"};
-    summary.files = {folder / (name + ".json"), folder / (name + ".csv")};
-
-    // Fitness parts of every region, always available.
+// fitness-parts.png (always) and training.png (when trained), listed in the report.
+void writeCharts(const fec::MappingTable& table, const TrainingCurves& curves,
+                 const std::filesystem::path& folder, ReportContent& content,
+                 ExportSummary& summary) {
     report::Figure parts;
     parts.title = table.sourceFace + " -> " + table.targetFace + ": fitness parts per region";
     report::Panel panel;
@@ -96,14 +86,11 @@ ExportSummary writeReviewExport(const ReviewSources& sources, const TrainingCurv
     panel.yMin = 0.0;
     parts.panels.push_back(panel);
     report::savePng(parts, folder / "fitness-parts.png");
-    content.charts.push_back({"fitness-parts.png", "Fitness parts per region: " + [&] {
-                                  std::string list;
-                                  for (std::size_t r = 0; r < table.regions.size(); ++r) {
-                                      list += (r ? ", " : "") + std::to_string(r + 1) + " " +
-                                              table.regions[r].region;
-                                  }
-                                  return list;
-                              }()});
+    std::string list;
+    for (std::size_t r = 0; r < table.regions.size(); ++r) {
+        list += (r ? ", " : "") + std::to_string(r + 1) + " " + table.regions[r].region;
+    }
+    content.charts.push_back({"fitness-parts.png", "Fitness parts per region: " + list});
     summary.files.push_back(folder / "fitness-parts.png");
     ++summary.charts;
 
@@ -126,11 +113,131 @@ ExportSummary writeReviewExport(const ReviewSources& sources, const TrainingCurv
         summary.files.push_back(folder / "training.png");
         ++summary.charts;
     }
+}
+
+}  // namespace
+
+render::Image renderComparisonRow(render::OffscreenRenderer& renderer, const ReviewSources& sources,
+                                  const PairComparisonRow& row, const std::string& otherCaption,
+                                  int cellWidth, int cellHeight) {
+    const FaceModel* sourceFace = sources.sourceModel();
+    const FaceModel* targetFace = sources.targetModel();
+    const ExpressionSet* sourceSet = sources.sourceExpressions();
+    const ExpressionSet* targetSet = sources.targetExpressions();
+    if (!sourceFace || !targetFace || !sourceSet || !targetSet) {
+        throw Error::inFile("review", "a comparison image needs both faces and expression sets");
+    }
+    auto source = expressionScene(*sourceFace, *sourceSet, sources.sourceRegions(), row.source,
+                                  "source\n" + describeExpression(row.source));
+    const auto targetScene = [&](bool listed, const std::optional<fec::ExpressionRef>& target,
+                                 const std::string& run) {
+        if (!listed) {
+            return captionScene(*targetFace, sources.targetRegions(), run + "\nnot in this run");
+        }
+        if (!target) {
+            return captionScene(*targetFace, sources.targetRegions(), run + "\nfailed");
+        }
+        const int index = target->expression;
+        if (index < 0 || index >= targetSet->size() || targetSet->label(index) != target->label) {
+            return captionScene(*targetFace, sources.targetRegions(),
+                                run + "\n" + target->label + " (not in this set)");
+        }
+        return expressionScene(*targetFace, *targetSet, sources.targetRegions(), *target,
+                               run + "\n" + describeExpression(*target));
+    };
+    auto first = targetScene(row.inFirst, row.first, "this run");
+    auto second = targetScene(row.inSecond, row.second, otherCaption);
+    return renderer.renderGrid({source.get(), first.get(), second.get()}, 3, cellWidth, cellHeight);
+}
+
+render::Image renderPair(render::OffscreenRenderer& renderer, const ReviewSources& sources,
+                         const fec::MappingPair& pair, bool restored, int cellWidth,
+                         int cellHeight) {
+    const FaceModel* sourceFace = sources.sourceModel();
+    const FaceModel* targetFace = sources.targetModel();
+    const ExpressionSet* sourceSet = sources.sourceExpressions();
+    const ExpressionSet* targetSet = sources.targetExpressions();
+    if (!sourceFace || !targetFace || !sourceSet || !targetSet || !pair.target) {
+        throw Error::inFile("review",
+                            "a pair image needs both faces, both expression sets "
+                            "and a mapped pair");
+    }
+    auto top = expressionScene(*sourceFace, *sourceSet, sources.sourceRegions(), pair.source,
+                               describeExpression(pair.source) + (restored ? "  (restored)" : ""));
+    auto bottom = expressionScene(*targetFace, *targetSet, sources.targetRegions(), *pair.target,
+                                  describeExpression(*pair.target));
+    return renderer.renderGrid({top.get(), bottom.get()}, 1, cellWidth, cellHeight);
+}
+
+ExportSummary writeReviewExport(const ReviewSources& sources, const TrainingCurves& curves,
+                                const std::filesystem::path& folder, const std::string& name) {
+    ExportOptions options;
+    options.name = name;
+    return writeReviewExport(sources, curves, folder, options);
+}
+
+ExportSummary writeReviewExport(const ReviewSources& sources, const TrainingCurves& curves,
+                                const std::filesystem::path& folder, const ExportOptions& options) {
+    const fec::MappingTable& table = sources.mapping().table;
+    const std::string& name = options.name;
+    ExportSummary summary;
+    std::filesystem::create_directories(folder / "pairs");
+    ReportContent content;
+    content.overrides = sources.mapping().overrides;
+
+    if (options.tables) {
+        fec::saveMappingTable(folder / (name + ".json"), table);
+        summary.files.push_back(folder / (name + ".json"));
+        if (options.csv) {
+            fec::saveMappingTableCsv(folder / (name + ".csv"), table);
+            summary.files.push_back(folder / (name + ".csv"));
+        }
+    }
+    content.files = {name + ".json"};
+    if (options.csv) {
+        content.files.push_back(name + ".csv");
+    }
+
+    // Work units for progress: every pair and comparison image, and the charts.
+    const std::vector<RegionPairs> allPairs = regionPairs(table);
+    std::vector<RegionPairComparison> comparison;
+    if (options.compareWith) {
+        comparison = comparePairs(table, *options.compareWith);
+    }
+    double total = 2.0;
+    for (const RegionPairs& pairs : allPairs) {
+        total += static_cast<double>(pairs.mapped.size());
+    }
+    for (const RegionPairComparison& region : comparison) {
+        total += static_cast<double>(region.rows.size());
+    }
+    double done = 0.0;
+    checkProgress(options.progress, 0.0, "charts");
+
+    // The charts are widgets: drawn where the caller says widgets may be made.
+    std::exception_ptr chartError;
+    const std::function<void()> drawCharts = [&] {
+        try {
+            writeCharts(table, curves, folder, content, summary);
+        } catch (...) {
+            chartError = std::current_exception();
+        }
+    };
+    if (options.charts) {
+        options.charts(drawCharts, options.progress);
+    } else {
+        drawCharts();
+    }
+    if (chartError) {
+        std::rethrow_exception(chartError);
+    }
+    done += 2.0;
 
     render::OffscreenRenderer renderer;
-    for (const RegionPairs& pairs : regionPairs(table)) {
+    for (const RegionPairs& pairs : allPairs) {
         ReportRegionImages images{pairs.region, {}};
         for (std::size_t k = 0; k < pairs.mapped.size(); ++k) {
+            checkProgress(options.progress, done / total, pairs.region);
             char index[32];
             std::snprintf(index, sizeof index, "%03zu", k + 1);
             const std::string file = "pairs/" + safeName(pairs.region) + "-" + index + ".png";
@@ -140,15 +247,72 @@ ExportSummary writeReviewExport(const ReviewSources& sources, const TrainingCurv
                                                describeExpression(*pairs.mapped[k].target)});
             summary.files.push_back(folder / file);
             ++summary.pairImages;
+            done += 1.0;
         }
         content.regionImages.push_back(std::move(images));
+    }
+
+    if (options.compareWith) {
+        ReportComparison section;
+        section.caption = options.compareCaption.empty() ? "the other run" : options.compareCaption;
+        std::filesystem::create_directories(folder / "compare");
+        for (const RegionPairComparison& region : comparison) {
+            std::vector<std::string> files;
+            for (std::size_t k = 0; k < region.rows.size(); ++k) {
+                checkProgress(options.progress, done / total, region.region);
+                char index[32];
+                std::snprintf(index, sizeof index, "%03zu", k + 1);
+                const std::string file =
+                    "compare/" + safeName(region.region) + "-" + index + ".png";
+                render::writePng(
+                    renderComparisonRow(renderer, sources, region.rows[k], "other run"),
+                    folder / file);
+                files.push_back(file);
+                summary.files.push_back(folder / file);
+                ++summary.comparisonImages;
+                done += 1.0;
+            }
+            section.rowImages.push_back(std::move(files));
+        }
+        section.regions = std::move(comparison);
+        content.comparison = std::move(section);
     }
 
     content.title = "FaceMap report: " + table.sourceFace + " -> " + table.targetFace;
     summary.report = folder / "report.html";
     writeHtmlReport(summary.report, table, content);
     summary.files.push_back(summary.report);
+    checkProgress(options.progress, 1.0, "report.html");
     return summary;
+}
+
+void installExportReport(WidgetThreadRunner charts) {
+    pipeline::setExportReportWriter([charts = std::move(charts)](
+                                        const pipeline::ExportReportRequest& request) {
+        if (request.upstream == nullptr) {
+            throw Error::inFile("export", "the report needs the pipeline the mapping came from");
+        }
+        const auto input = request.upstream->inputConnection(request.exportNode, 0);
+        if (!input) {
+            throw Error::inFile("export", "the Export node's input is not connected");
+        }
+        const ReviewSources sources = collectReviewSources(*request.upstream, input->fromNode);
+        if (!sources.ready()) {
+            throw Error::inFile("export", "the Review node has no result");
+        }
+        ExportOptions options;
+        options.name = request.name;
+        options.tables = false;
+        options.progress = request.progress;
+        options.charts = charts;
+        const ExportSummary summary =
+            writeReviewExport(sources, trainingCurvesOf(sources), request.folder, options);
+        if (request.log) {
+            request.log(std::to_string(summary.pairImages) + " pair images, " +
+                        std::to_string(summary.charts) + " charts in " + request.folder.string());
+        }
+        return summary.report;
+    });
 }
 
 }  // namespace fm::review

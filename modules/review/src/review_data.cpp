@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "facemap/core/error.hpp"
+#include "facemap/fec/mapping_table_io.hpp"
 #include "facemap/pipeline/node_kinds.hpp"
 
 namespace fm::review {
@@ -149,6 +150,87 @@ std::vector<RunComparison> compareRuns(const fec::MappingTable& first,
     return rows;
 }
 
+std::filesystem::path comparisonTableFile(const std::filesystem::path& fileOrFolder) {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    if (!fs::is_directory(fileOrFolder, error)) {
+        if (!fs::exists(fileOrFolder, error)) {
+            throw Error::inFile(fileOrFolder.string(), "no such mapping table or run folder");
+        }
+        return fileOrFolder;
+    }
+    if (fs::exists(fileOrFolder / "mapping.json", error)) {
+        return fileOrFolder / "mapping.json";
+    }
+    std::vector<fs::path> tables;
+    for (const fs::directory_entry& entry : fs::directory_iterator(fileOrFolder, error)) {
+        if (entry.path().extension() != ".json") {
+            continue;
+        }
+        try {
+            (void)fec::loadMappingTable(entry.path());
+            tables.push_back(entry.path());
+        } catch (const Error&) {
+            // Another kind of document: not a candidate.
+        }
+    }
+    if (tables.size() != 1) {
+        throw Error::inFile(fileOrFolder.string(),
+                            tables.empty() ? "the folder holds no mapping table"
+                                           : "the folder holds " + std::to_string(tables.size()) +
+                                                 " mapping tables: name one");
+    }
+    return tables.front();
+}
+
+bool sameExpression(const fec::ExpressionRef& a, const fec::ExpressionRef& b) {
+    return a.label == b.label && a.values == b.values;
+}
+
+int RegionPairComparison::differing() const {
+    return static_cast<int>(std::count_if(rows.begin(), rows.end(),
+                                          [](const PairComparisonRow& r) { return r.differs; }));
+}
+
+std::vector<RegionPairComparison> comparePairs(const fec::MappingTable& first,
+                                               const fec::MappingTable& second) {
+    std::vector<RegionPairComparison> result;
+    for (const RunComparison& numbers : compareRuns(first, second)) {
+        RegionPairComparison region{numbers.region, numbers.first, numbers.second, {}};
+        const auto rowOf = [&](const fec::ExpressionRef& source) -> PairComparisonRow& {
+            for (PairComparisonRow& row : region.rows) {
+                if (row.source.label == source.label) {
+                    return row;
+                }
+            }
+            region.rows.push_back({source, false, false, std::nullopt, std::nullopt, false});
+            return region.rows.back();
+        };
+        // By position, not address: a run may be compared with itself.
+        for (const bool isFirst : {true, false}) {
+            const fec::MappingTable& table = isFirst ? first : second;
+            const auto mapping = std::find_if(
+                table.regions.begin(), table.regions.end(),
+                [&](const fec::RegionMapping& m) { return m.region == numbers.region; });
+            if (mapping == table.regions.end()) {
+                continue;
+            }
+            for (const fec::MappingPair& pair : mapping->forward) {
+                PairComparisonRow& row = rowOf(pair.source);
+                (isFirst ? row.inFirst : row.inSecond) = true;
+                (isFirst ? row.first : row.second) = pair.target;
+            }
+        }
+        for (PairComparisonRow& row : region.rows) {
+            row.differs = row.inFirst != row.inSecond ||
+                          row.first.has_value() != row.second.has_value() ||
+                          (row.first && !sameExpression(*row.first, *row.second));
+        }
+        result.push_back(std::move(region));
+    }
+    return result;
+}
+
 const pipeline::MappingResult& ReviewSources::mapping() const {
     if (!result) {
         throw Error::inFile("review", "the Review node has not run");
@@ -186,36 +268,71 @@ pipeline::NodeId findNodeOfKind(const pipeline::Graph& graph, const std::string&
     return 0;
 }
 
+namespace {
+
+// The studio's and `facemap report`'s view: the graph as it is and the evaluator's cache.
+class GraphView final : public pipeline::PipelineView {
+  public:
+    GraphView(const pipeline::Graph& graph, const pipeline::Evaluator& evaluator)
+        : graph_(graph), evaluator_(evaluator) {}
+    std::string kindOf(pipeline::NodeId node) const override {
+        const pipeline::Node* found = graph_.node(node);
+        return found ? found->kind : std::string();
+    }
+    std::optional<pipeline::Connection> inputConnection(pipeline::NodeId node,
+                                                        int port) const override {
+        return graph_.node(node) ? graph_.inputConnection(node, port) : std::nullopt;
+    }
+    std::optional<pipeline::PortValue> output(pipeline::NodeId node, int port) const override {
+        return evaluator_.output(node, port);
+    }
+
+  private:
+    const pipeline::Graph& graph_;
+    const pipeline::Evaluator& evaluator_;
+};
+
+}  // namespace
+
 ReviewSources collectReviewSources(const pipeline::Graph& graph,
                                    const pipeline::Evaluator& evaluator,
                                    pipeline::NodeId reviewNode) {
+    return collectReviewSources(GraphView(graph, evaluator), reviewNode);
+}
+
+ReviewSources collectReviewSources(const pipeline::PipelineView& view,
+                                   pipeline::NodeId reviewNode) {
     ReviewSources sources;
     sources.reviewNode = reviewNode;
-    if (graph.node(reviewNode) == nullptr ||
-        evaluator.status(reviewNode).state != pipeline::NodeState::UpToDate) {
+    sources.result = view.output(reviewNode, 0);
+    if (!sources.result || sources.result->type != pipeline::PortType::Review) {
+        sources.result.reset();
         return sources;
     }
     const auto input = [&](pipeline::NodeId node, int port) -> std::optional<pipeline::PortValue> {
-        const auto connection = graph.inputConnection(node, port);
+        const auto connection = view.inputConnection(node, port);
         if (!connection) {
             return std::nullopt;
         }
-        return evaluator.output(connection->fromNode, connection->fromPort);
+        return view.output(connection->fromNode, connection->fromPort);
     };
     const auto from = [&](pipeline::NodeId node, int port) -> pipeline::NodeId {
-        const auto connection = graph.inputConnection(node, port);
+        const auto connection = view.inputConnection(node, port);
         return connection ? connection->fromNode : 0;
     };
-    sources.result = evaluator.output(reviewNode, 0);
-    // Along the first inputs back to the static analysis (Review <- Dynamic <- Static).
+    // Along the first inputs back to the static analysis (Review <- Dynamic <- Static); the
+    // dynamic analysis' second input is the parameters (and their training history).
     pipeline::NodeId node = from(reviewNode, 0);
-    while (node != 0 && graph.node(node)->kind != "static-analysis") {
+    while (node != 0 && view.kindOf(node) != "static-analysis") {
+        if (view.kindOf(node) == "dynamic-analysis" && !sources.parameters) {
+            sources.parameters = input(node, 1);
+        }
         node = from(node, 0);
     }
     if (node == 0) {
         return sources;
     }
-    sources.analysis = evaluator.output(node, 0);
+    sources.analysis = view.output(node, 0);
     sources.sourceSet = input(node, 0);
     sources.sourceLabels = input(node, 1);
     sources.targetSet = input(node, 2);
@@ -223,10 +340,10 @@ ReviewSources collectReviewSources(const pipeline::Graph& graph,
     const auto faceOf = [&](pipeline::NodeId expressions) -> std::optional<pipeline::PortValue> {
         // Extract <- Load face; anything else in between is followed by its first input.
         pipeline::NodeId upstream = expressions;
-        while (upstream != 0 && graph.node(upstream)->kind != pipeline::loadFaceKindId) {
+        while (upstream != 0 && view.kindOf(upstream) != pipeline::loadFaceKindId) {
             upstream = from(upstream, 0);
         }
-        return upstream == 0 ? std::nullopt : evaluator.output(upstream, 0);
+        return upstream == 0 ? std::nullopt : view.output(upstream, 0);
     };
     sources.sourceFace = faceOf(from(node, 0));
     sources.targetFace = faceOf(from(node, 2));
@@ -261,6 +378,38 @@ void addTrainingEvent(TrainingCurves& curves, const nlohmann::json& event) {
     curve.iterations.push_back(event.at("iteration").get<double>());
     curve.best.push_back(best);
     curve.median.push_back(event.at("median").get<double>());
+}
+
+}  // namespace fm::review
+
+namespace fm::review {
+
+TrainingCurves trainingCurvesOf(const ReviewSources& sources) {
+    TrainingCurves curves;
+    if (!sources.parameters || sources.parameters->type != pipeline::PortType::Parameters) {
+        return curves;
+    }
+    const auto& trained = sources.parameters->as<pipeline::TrainedParameters>();
+    // Table order, so the chart's panels follow the report's regions.
+    std::vector<std::string> order;
+    if (sources.ready()) {
+        for (const fec::RegionMapping& region : sources.mapping().table.regions) {
+            order.push_back(region.region);
+        }
+    }
+    for (const auto& [region, history] : trained.history) {
+        if (std::find(order.begin(), order.end(), region) == order.end()) {
+            order.push_back(region);
+        }
+    }
+    for (const std::string& region : order) {
+        const auto found = trained.history.find(region);
+        if (found != trained.history.end() && !found->second.iterations.empty()) {
+            curves.emplace_back(region, TrainingCurve{found->second.iterations, found->second.best,
+                                                      found->second.median});
+        }
+    }
+    return curves;
 }
 
 }  // namespace fm::review

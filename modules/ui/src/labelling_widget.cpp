@@ -19,10 +19,13 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QStyle>
+#include <QTabWidget>
 #include <QToolButton>
 #include <QUndoCommand>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 #include <algorithm>
 
 #include "facemap/core/error.hpp"
@@ -60,6 +63,51 @@ class LabelsCommand : public QUndoCommand {
     QString currentBefore_, currentAfter_;
 };
 
+// The brush's reach drawn over the viewport as a circle that follows the mouse; it covers
+// the whole viewport and lets every mouse event through to it.
+class BrushCursor : public QWidget {
+  public:
+    explicit BrushCursor(QWidget* viewport) : QWidget(viewport) {
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        setAttribute(Qt::WA_NoSystemBackground);
+        setAttribute(Qt::WA_TranslucentBackground);
+        setGeometry(viewport->rect());
+    }
+    void setCentre(const QPoint& centre) {
+        if (centre_ != centre) {
+            centre_ = centre;
+            update();
+        }
+    }
+    void setRadius(int radius) {
+        if (radius_ != radius) {
+            radius_ = radius;
+            update();
+        }
+    }
+    [[nodiscard]] QPoint centre() const { return centre_; }
+    [[nodiscard]] int radius() const { return radius_; }
+
+  protected:
+    void paintEvent(QPaintEvent*) override {
+        QPainter painter(this);
+        painter.setRenderHint(QPainter::Antialiasing);
+        painter.setBrush(QColor(255, 255, 255, 40));
+        // A dark ring inside a light one: visible on the grey background and on the face.
+        painter.setPen(QPen(QColor(20, 20, 20, 220), 3.0));
+        painter.drawEllipse(QPointF(centre_), radius_, radius_);
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(QColor(255, 230, 80), 1.5));
+        painter.drawEllipse(QPointF(centre_), radius_, radius_);
+        painter.drawLine(centre_ - QPoint(3, 0), centre_ + QPoint(3, 0));
+        painter.drawLine(centre_ - QPoint(0, 3), centre_ + QPoint(0, 3));
+    }
+
+  private:
+    QPoint centre_;
+    int radius_ = 18;
+};
+
 namespace {
 
 constexpr int kSliderSteps = 200;
@@ -81,11 +129,14 @@ LabellingWidget::LabellingWidget(QWidget* parent) : QWidget(parent) {
     viewport_ = new FaceViewport(this);
     viewport_->setObjectName(QStringLiteral("labellingViewport"));
     viewport_->installEventFilter(this);
-    viewport_->setMinimumSize(320, 320);
+    viewport_->setMinimumSize(240, 180);
     connect(viewport_, &FaceViewport::vertexPicked, this, &LabellingWidget::onVertexPicked);
     rubberBand_ = new QRubberBand(QRubberBand::Rectangle, viewport_);
 
-    // Tools row.
+    brushCursor_ = new BrushCursor(viewport_);
+    brushCursor_->hide();
+
+    // Tools in two short rows, so the dock works about 420 px wide.
     auto* toolRow = new QHBoxLayout;
     tools_ = new QButtonGroup(this);
     const auto toolButton = [&](const QString& text, Tool tool, const QString& tip) {
@@ -98,7 +149,8 @@ LabellingWidget::LabellingWidget(QWidget* parent) : QWidget(parent) {
     };
     toolButton(tr("Pick"), Tool::Pick, tr("Click a vertex; drag to orbit"));
     toolButton(tr("Box"), Tool::Box, tr("Drag a rectangle"));
-    toolButton(tr("Brush"), Tool::Brush, tr("Paint over vertices"));
+    toolButton(tr("Brush"), Tool::Brush,
+               tr("Paint over vertices; Ctrl+wheel changes the brush radius"));
     tools_->button(0)->setChecked(true);
     connect(tools_, &QButtonGroup::idClicked, this,
             [this](int id) { setTool(static_cast<Tool>(id)); });
@@ -106,31 +158,48 @@ LabellingWidget::LabellingWidget(QWidget* parent) : QWidget(parent) {
     auto* remove = new QRadioButton(tr("Remove"), this);
     add->setChecked(true);
     connect(remove, &QRadioButton::toggled, this, [this](bool on) { removing_ = on; });
-    toolRow->addSpacing(8);
+    toolRow->addSpacing(6);
     toolRow->addWidget(add);
     toolRow->addWidget(remove);
-    toolRow->addSpacing(8);
-    toolRow->addWidget(new QLabel(tr("Brush"), this));
+    toolRow->addStretch();
+    // Icons only: the undo actions' texts grow with the command's name.
+    const auto historyButton = [&](QAction* action, QStyle::StandardPixmap icon) {
+        action->setIcon(style()->standardIcon(icon));
+        auto* b = new QToolButton(this);
+        b->setDefaultAction(action);
+        b->setToolButtonStyle(Qt::ToolButtonIconOnly);
+        toolRow->addWidget(b);
+    };
+    historyButton(undoAction_, QStyle::SP_ArrowBack);
+    historyButton(redoAction_, QStyle::SP_ArrowForward);
+
+    auto* brushRow = new QHBoxLayout;
+    brushRow->addWidget(new QLabel(tr("Brush"), this));
+    brushSlider_ = new QSlider(Qt::Horizontal, this);
+    brushSlider_->setObjectName(QStringLiteral("brushRadiusSlider"));
+    brushSlider_->setRange(2, 200);
+    brushSlider_->setToolTip(tr("Brush radius in pixels (Ctrl+wheel over the face)"));
     brushRadius_ = new QSpinBox(this);
     brushRadius_->setRange(2, 200);
-    brushRadius_->setValue(18);
     brushRadius_->setSuffix(tr(" px"));
-    toolRow->addWidget(brushRadius_);
+    connect(brushSlider_, &QSlider::valueChanged, brushRadius_, &QSpinBox::setValue);
+    connect(brushRadius_, &QSpinBox::valueChanged, this, [this](int radius) {
+        const QSignalBlocker blocker(brushSlider_);
+        brushSlider_->setValue(radius);
+        brushCursor_->setRadius(radius);
+    });
+    brushRadius_->setValue(18);
+    brushRow->addWidget(brushSlider_, 1);
+    brushRow->addWidget(brushRadius_);
     frontOnly_ = new QCheckBox(tr("Front only"), this);
     frontOnly_->setChecked(true);
     frontOnly_->setToolTip(tr("Box and brush leave out vertices hidden behind the surface"));
-    toolRow->addWidget(frontOnly_);
-    toolRow->addStretch();
-    auto* undoButton = new QToolButton(this);
-    undoButton->setDefaultAction(undoAction_);
-    auto* redoButton = new QToolButton(this);
-    redoButton->setDefaultAction(redoAction_);
-    toolRow->addWidget(undoButton);
-    toolRow->addWidget(redoButton);
+    brushRow->addWidget(frontOnly_);
 
     // Region list and its buttons.
     regionList_ = new QListWidget(this);
     regionList_->setObjectName(QStringLiteral("regionList"));
+    regionList_->setMinimumHeight(48);
     connect(regionList_, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row >= 0 && row < static_cast<int>(labels_.regions.size())) {
             current_ = QString::fromStdString(labels_.regions[static_cast<std::size_t>(row)].name);
@@ -139,22 +208,19 @@ LabellingWidget::LabellingWidget(QWidget* parent) : QWidget(parent) {
             refreshStatus();
         }
     });
-    auto* regionButtons = new QHBoxLayout;
+    auto* regionButtons = new QGridLayout;
+    int buttonIndex = 0;
     const auto button = [&](const QString& text, auto slot) {
         auto* b = new QPushButton(text, this);
         connect(b, &QPushButton::clicked, this, slot);
-        regionButtons->addWidget(b);
+        regionButtons->addWidget(b, buttonIndex / 3, buttonIndex % 3);
+        ++buttonIndex;
     };
     button(tr("New…"), [this] { promptNewRegion(); });
     button(tr("Rename…"), [this] { promptRename(); });
     button(tr("Delete"), [this] { deleteRegion(current_); });
-    auto* fileButtons = new QHBoxLayout;
-    auto* load = new QPushButton(tr("Load labels…"), this);
-    auto* save = new QPushButton(tr("Save labels…"), this);
-    connect(load, &QPushButton::clicked, this, [this] { chooseAndLoad(); });
-    connect(save, &QPushButton::clicked, this, [this] { chooseAndSave(); });
-    fileButtons->addWidget(load);
-    fileButtons->addWidget(save);
+    button(tr("Load…"), [this] { chooseAndLoad(); });
+    button(tr("Save…"), [this] { chooseAndSave(); });
 
     // Parameter sliders.
     auto* scroll = new QScrollArea(this);
@@ -163,30 +229,42 @@ LabellingWidget::LabellingWidget(QWidget* parent) : QWidget(parent) {
     new QGridLayout(sliders_);
     scroll->setWidget(sliders_);
 
-    auto* side = new QWidget(this);
-    auto* sideLayout = new QVBoxLayout(side);
-    sideLayout->setContentsMargins(0, 0, 0, 0);
-    sideLayout->addWidget(new QLabel(tr("Regions"), side));
-    sideLayout->addWidget(regionList_, 2);
-    sideLayout->addLayout(regionButtons);
-    sideLayout->addLayout(fileButtons);
-    sideLayout->addWidget(new QLabel(tr("Parameters (deform to separate vertices)"), side));
-    sideLayout->addWidget(scroll, 3);
+    // Below the face, regions and parameters share one tab area (collapsible by the splitter).
+    auto* regionsPage = new QWidget(this);
+    auto* regionsLayout = new QVBoxLayout(regionsPage);
+    regionsLayout->setContentsMargins(2, 2, 2, 2);
+    regionsLayout->addWidget(regionList_, 1);
+    regionsLayout->addLayout(regionButtons);
+    auto* parametersPage = new QWidget(this);
+    auto* parametersLayout = new QVBoxLayout(parametersPage);
+    parametersLayout->setContentsMargins(2, 2, 2, 2);
+    auto* parametersHint =
+        new QLabel(tr("Deform the face to pull apart overlapping vertices"), parametersPage);
+    parametersHint->setWordWrap(true);
+    parametersLayout->addWidget(parametersHint);
+    parametersLayout->addWidget(scroll, 1);
+    sideTabs_ = new QTabWidget(this);
+    sideTabs_->setObjectName(QStringLiteral("labellingTabs"));
+    sideTabs_->addTab(regionsPage, tr("Regions"));
+    sideTabs_->addTab(parametersPage, tr("Parameters"));
 
-    auto* splitter = new QSplitter(this);
-    auto* left = new QWidget(this);
-    auto* leftLayout = new QVBoxLayout(left);
-    leftLayout->setContentsMargins(0, 0, 0, 0);
-    leftLayout->addLayout(toolRow);
-    leftLayout->addWidget(viewport_, 1);
+    auto* top = new QWidget(this);
+    auto* topLayout = new QVBoxLayout(top);
+    topLayout->setContentsMargins(0, 0, 0, 0);
+    topLayout->addLayout(toolRow);
+    topLayout->addLayout(brushRow);
+    topLayout->addWidget(viewport_, 1);
     status_ = new QLabel(this);
     status_->setObjectName(QStringLiteral("labellingStatus"));
     status_->setWordWrap(true);
-    leftLayout->addWidget(status_);
-    splitter->addWidget(left);
-    splitter->addWidget(side);
+    status_->setMinimumWidth(100);
+    topLayout->addWidget(status_);
+    auto* splitter = new QSplitter(Qt::Vertical, this);
+    splitter->addWidget(top);
+    splitter->addWidget(sideTabs_);
     splitter->setStretchFactor(0, 3);
-    splitter->setStretchFactor(1, 1);
+    splitter->setStretchFactor(1, 2);
+    splitter->setChildrenCollapsible(true);  // drag the tabs away to give the face the room
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(splitter);
@@ -275,7 +353,7 @@ void LabellingWidget::refreshColours() {
 
 QString LabellingWidget::statusText() const {
     if (model_ == nullptr) {
-        return tr("No face to label: run the pipeline, then choose Label regions.");
+        return tr("No face to label: choose Review > Label Source Face (or Target Face).");
     }
     QString text = tr("%1: %2 vertices, %3 regions")
                        .arg(QString::fromStdString(model_->name))
@@ -369,6 +447,24 @@ void LabellingWidget::setTool(Tool tool) {
         b->setChecked(true);
     }
     viewport_->setPickingEnabled(tool == Tool::Pick);
+    // The brush circle follows the mouse without a button held.
+    viewport_->setMouseTracking(tool == Tool::Brush);
+    if (tool != Tool::Brush) {
+        brushCursor_->hide();
+    } else if (viewport_->underMouse()) {
+        brushCursor_->setCentre(viewport_->mapFromGlobal(QCursor::pos()));
+        brushCursor_->show();
+    }
+}
+
+bool LabellingWidget::brushCursorVisible() const {
+    return brushCursor_->isVisible();
+}
+QPoint LabellingWidget::brushCursorCentre() const {
+    return brushCursor_->centre();
+}
+int LabellingWidget::brushCursorRadius() const {
+    return brushCursor_->radius();
 }
 
 void LabellingWidget::setRemoving(bool removing) {
@@ -523,14 +619,51 @@ void LabellingWidget::onVertexPicked(int vertex, Qt::KeyboardModifiers modifiers
 }
 
 bool LabellingWidget::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == viewport_ && event->type() == QEvent::Resize) {
+        brushCursor_->setGeometry(viewport_->rect());
+    }
     if (watched != viewport_ || tool_ == Tool::Pick || model_ == nullptr) {
         return QWidget::eventFilter(watched, event);
+    }
+    if (tool_ == Tool::Brush) {
+        switch (event->type()) {
+            case QEvent::Leave:
+                brushCursor_->hide();
+                break;
+            case QEvent::Enter:
+                brushCursor_->show();
+                break;
+            case QEvent::Wheel: {
+                auto* wheel = static_cast<QWheelEvent*>(event);
+                if (wheel->modifiers().testFlag(Qt::ControlModifier)) {
+                    // One notch (120) = 2 px; trackpads send smaller steps.
+                    const int steps = wheel->angleDelta().y() / 60;
+                    setBrushRadius(brushRadius() + (steps != 0                    ? steps
+                                                    : wheel->angleDelta().y() > 0 ? 1
+                                                    : wheel->angleDelta().y() < 0 ? -1
+                                                                                  : 0));
+                    brushCursor_->setCentre(wheel->position().toPoint());
+                    return true;
+                }
+                break;
+            }
+            default:
+                break;
+        }
     }
     auto* mouse = dynamic_cast<QMouseEvent*>(event);
     if (mouse == nullptr) {
         return QWidget::eventFilter(watched, event);
     }
     const QPoint at = mouse->position().toPoint();
+    if (tool_ == Tool::Brush) {
+        brushCursor_->setCentre(at);
+        brushCursor_->show();
+        if (event->type() == QEvent::MouseMove && !gestureStart_) {
+            // Hover only moves the circle; a held middle/right button still pans and zooms.
+            return mouse->buttons() == Qt::NoButton;
+        }
+    }
     switch (event->type()) {
         case QEvent::MouseButtonPress:
             if (mouse->button() != Qt::LeftButton) {

@@ -1,9 +1,15 @@
 #include "facemap/ui/review_docks.hpp"
 
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QMenu>
 #include <QMenuBar>
+#include <QThread>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <utility>
 
 #include "facemap/pipeline/node_kinds.hpp"
 #include "facemap/ui/labelling_widget.hpp"
@@ -28,6 +34,12 @@ ReviewDocks::ReviewDocks(MainWindow& window) : QObject(&window), window_(window)
     window.addDockWidget(Qt::RightDockWidgetArea, labellingDock_);
     window.addDockWidget(Qt::RightDockWidgetArea, reviewDock_);
     window.tabifyDockWidget(labellingDock_, reviewDock_);
+    // Tabs beside the face parameters, not a third row under them: the column then still
+    // fits an 800 px screen when labelling.
+    if (auto* parameters = window.findChild<QDockWidget*>(QStringLiteral("parametersDock"))) {
+        window.tabifyDockWidget(parameters, labellingDock_);
+        window.tabifyDockWidget(parameters, reviewDock_);
+    }
     labellingDock_->hide();  // shown on demand: the faces dock stays in view
     reviewDock_->hide();
 
@@ -61,7 +73,15 @@ ReviewDocks::ReviewDocks(MainWindow& window) : QObject(&window), window_(window)
                     }
                 }
             });
-    connect(runner, &PipelineRunner::finished, this, [this] { refreshReview(); });
+    connect(runner, &PipelineRunner::finished, this, [this] {
+        refreshReview();
+        if (pendingLabelIndex_ >= 0) {
+            const int index = std::exchange(pendingLabelIndex_, -1);
+            labelFace(index);
+        }
+    });
+    // Export nodes of this window's runs write report.html and the pair images too.
+    review::installExportReport(guiThreadRunner());
     connect(review_, &ReviewWidget::overridesEdited, this,
             [this](int node, const QStringList& lines) {
                 nlohmann::json list = nlohmann::json::array();
@@ -100,8 +120,20 @@ bool ReviewDocks::labelFace(int labelNodeIndex) {
         const auto input = graph.inputConnection(id, 0);
         const auto face = input ? evaluator.output(input->fromNode, input->fromPort) : std::nullopt;
         if (!face || face->type != pipeline::PortType::Face) {
-            window_.appendLog(tr("Labelling: run the pipeline first, so the face is loaded"));
-            return false;
+            if (!input) {
+                window_.appendLog(tr("Labelling: connect a face to the Label regions node"));
+                return false;
+            }
+            if (pendingLabelIndex_ >= 0) {
+                return true;  // already loading
+            }
+            // Only what loads the face runs: labelling needs no mapping.
+            pendingLabelIndex_ = labelNodeIndex;
+            window_.appendLog(tr("Labelling: loading the face first"));
+            if (!window_.runner()->isRunning()) {
+                window_.runTo(input->fromNode);
+            }
+            return true;
         }
         RegionSet labels;
         if (const auto own = evaluator.output(id, 0)) {
@@ -116,6 +148,49 @@ bool ReviewDocks::labelFace(int labelNodeIndex) {
         return true;
     }
     return false;
+}
+
+review::WidgetThreadRunner guiThreadRunner() {
+    return [](const std::function<void()>& job, const ProgressCallback& progress) {
+        QCoreApplication* application = QCoreApplication::instance();
+        if (application == nullptr || QThread::currentThread() == application->thread()) {
+            job();
+            return;
+        }
+        // The job refers to the worker's stack: it runs under the lock, and once the worker
+        // has given up (`abandoned`) it never runs.
+        struct State {
+            std::mutex mutex;
+            std::condition_variable done;
+            bool finished = false;
+            bool abandoned = false;
+            std::function<void()> job;
+        };
+        auto state = std::make_shared<State>();
+        state->job = job;
+        QMetaObject::invokeMethod(
+            application,
+            [state] {
+                std::lock_guard lock(state->mutex);
+                if (!state->abandoned) {
+                    state->job();
+                }
+                state->finished = true;
+                state->done.notify_all();
+            },
+            Qt::QueuedConnection);
+        std::unique_lock lock(state->mutex);
+        while (!state->done.wait_for(lock, std::chrono::milliseconds(50),
+                                     [&] { return state->finished; })) {
+            lock.unlock();
+            const bool goOn = !progress || progress(0.0, "charts");
+            lock.lock();
+            if (!goOn && !state->finished) {
+                state->abandoned = true;
+                throw Cancelled{};
+            }
+        }
+    };
 }
 
 ReviewDocks* attachReviewDocks(MainWindow& window) {

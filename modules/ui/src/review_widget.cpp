@@ -136,10 +136,33 @@ ReviewWidget::ReviewWidget(QWidget* parent) : QWidget(parent) {
             loadComparison(path);
         }
     });
+    auto* loadFolder = new QPushButton(tr("…or a run's output folder…"), comparePage);
+    connect(loadFolder, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getExistingDirectory(this, tr("Run output folder"));
+        if (!path.isEmpty()) {
+            loadComparison(path);
+        }
+    });
+    auto* loadRow = new QHBoxLayout;
+    loadRow->addWidget(load);
+    loadRow->addWidget(loadFolder);
+    loadRow->addStretch();
     comparison_ = new QTableWidget(comparePage);
     comparison_->setObjectName(QStringLiteral("comparisonTable"));
-    compareLayout->addWidget(load);
-    compareLayout->addWidget(comparison_, 1);
+    comparison_->setMaximumHeight(150);
+    compareGrid_ = new QTableWidget(comparePage);
+    compareGrid_->setObjectName(QStringLiteral("compareGrid"));
+    compareGrid_->setIconSize(QSize(120, 120));
+    compareGrid_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    compareGrid_->setWordWrap(true);
+    compareGrid_->verticalHeader()->setDefaultSectionSize(168);
+    compareGrid_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    compareLegend_ = new QLabel(comparePage);
+    compareLegend_->setWordWrap(true);
+    compareLayout->addLayout(loadRow);
+    compareLayout->addWidget(comparison_);
+    compareLayout->addWidget(compareLegend_);
+    compareLayout->addWidget(compareGrid_, 1);
     tabs_->addTab(comparePage, tr("Compare runs"));
 
     status_ = new QLabel(this);
@@ -149,7 +172,10 @@ ReviewWidget::ReviewWidget(QWidget* parent) : QWidget(parent) {
     layout->addLayout(top);
     layout->addWidget(tabs_, 1);
     layout->addWidget(status_);
-    connect(regionBox_, &QComboBox::currentTextChanged, this, [this] { fillRegion(); });
+    connect(regionBox_, &QComboBox::currentTextChanged, this, [this] {
+        fillRegion();
+        fillCompareGrid();
+    });
     setMessage(tr("Run a pipeline with a Review node to review its mapping."));
 }
 
@@ -169,6 +195,7 @@ void ReviewWidget::setSources(review::ReviewSources sources) {
     sources_ = std::move(sources);
     ++generation_;
     thumbnails_.clear();
+    comparisonImages_.clear();
     pairs_.clear();
     const QString shown = regionBox_->currentText();
     {
@@ -423,13 +450,16 @@ void ReviewWidget::fillError() {
 void ReviewWidget::setComparison(const fec::MappingTable& other, const QString& caption) {
     other_ = other;
     otherCaption_ = caption;
+    ++generation_;  // comparison images of the previous other run are stale
+    comparisonImages_.clear();
     fillComparison();
     tabs_->setCurrentIndex(3);
 }
 
 bool ReviewWidget::loadComparison(const QString& path) {
     try {
-        setComparison(fec::loadMappingTable(path.toStdString()), path);
+        const std::filesystem::path file = review::comparisonTableFile(path.toStdString());
+        setComparison(fec::loadMappingTable(file), QString::fromStdString(file.string()));
     } catch (const Error& error) {
         setMessage(QString::fromUtf8(error.what()));
         return false;
@@ -440,10 +470,13 @@ bool ReviewWidget::loadComparison(const QString& path) {
 void ReviewWidget::fillComparison() {
     comparison_->clear();
     comparison_->setRowCount(0);
+    pairComparison_.clear();
     if (!sources_.ready() || !other_) {
         comparison_->setColumnCount(0);
+        fillCompareGrid();
         return;
     }
+    pairComparison_ = review::comparePairs(sources_.mapping().table, *other_);
     const auto rows = review::compareRuns(sources_.mapping().table, *other_);
     const QStringList headers{
         tr("Region"),          tr("Fitness (this run)"), tr("Fitness (other)"),
@@ -483,6 +516,132 @@ void ReviewWidget::fillComparison() {
     }
     comparison_->resizeColumnsToContents();
     setMessage(tr("compared with %1 (green: the lower fitness)").arg(otherCaption_));
+    fillCompareGrid();
+}
+
+void ReviewWidget::fillCompareGrid() {
+    compareGrid_->clear();
+    compareGrid_->setRowCount(0);
+    const QString region = shownRegion();
+    const auto found = std::find_if(
+        pairComparison_.begin(), pairComparison_.end(),
+        [&](const review::RegionPairComparison& r) { return text(r.region) == region; });
+    if (found == pairComparison_.end()) {
+        compareGrid_->setColumnCount(0);
+        compareLegend_->setText(other_ ? tr("%1 is not mapped by either run").arg(region)
+                                       : tr("Load a second run to see both pair grids."));
+        return;
+    }
+    compareGrid_->setColumnCount(3);
+    compareGrid_->setHorizontalHeaderLabels(
+        {tr("Source"), tr("This run's target"), tr("Other run's target")});
+    compareGrid_->setRowCount(static_cast<int>(found->rows.size()));
+    const auto cached = comparisonImages_.find(region);
+    const auto targetText = [this](bool listed, const std::optional<fec::ExpressionRef>& target) {
+        if (!listed) {
+            return tr("(not in this run)");
+        }
+        return target ? text(review::describeExpression(*target)) : tr("failed");
+    };
+    for (std::size_t k = 0; k < found->rows.size(); ++k) {
+        const review::PairComparisonRow& row = found->rows[k];
+        const int r = static_cast<int>(k);
+        const QString cells[3] = {text(review::describeExpression(row.source)),
+                                  targetText(row.inFirst, row.first),
+                                  targetText(row.inSecond, row.second)};
+        for (int column = 0; column < 3; ++column) {
+            auto* item = new QTableWidgetItem(cells[column]);
+            item->setData(Qt::UserRole, text(row.source.label));
+            item->setData(Qt::UserRole + 1, row.differs);
+            item->setTextAlignment(Qt::AlignHCenter | Qt::AlignBottom);
+            if (row.differs) {
+                item->setBackground(QColor(255, 200, 190));
+                item->setForeground(QColor(60, 0, 0));
+            }
+            const int image = 3 * r + column;
+            if (cached != comparisonImages_.end() && image < cached->second.size()) {
+                item->setIcon(QIcon(QPixmap::fromImage(cached->second[image])));
+            }
+            compareGrid_->setItem(r, column, item);
+        }
+    }
+    compareLegend_->setText(tr("%1: %2 of %3 rows differ (red) between this run and %4")
+                                .arg(region)
+                                .arg(found->differing())
+                                .arg(found->rows.size())
+                                .arg(otherCaption_));
+    if (cached == comparisonImages_.end()) {
+        startComparisonImages(region);
+    }
+}
+
+bool ReviewWidget::comparisonImagesReady() const {
+    const auto found = comparisonImages_.find(shownRegion());
+    return found != comparisonImages_.end() && compareGrid_->rowCount() * 3 == found->second.size();
+}
+
+void ReviewWidget::startComparisonImages(const QString& region) {
+    if (!sources_.sourceModel() || !sources_.targetModel() || !sources_.sourceExpressions() ||
+        !sources_.targetExpressions()) {
+        return;
+    }
+    const auto found = std::find_if(
+        pairComparison_.begin(), pairComparison_.end(),
+        [&](const review::RegionPairComparison& r) { return text(r.region) == region; });
+    if (found == pairComparison_.end()) {
+        return;
+    }
+    const unsigned generation = generation_;
+    QPointer<ReviewWidget> self(this);
+    pool_.start([self, generation, region, sources = sources_, rows = found->rows] {
+        constexpr int cell = 150;
+        QList<QImage> images;
+        QString error;
+        try {
+            render::OffscreenRenderer renderer;
+            for (const review::PairComparisonRow& row : rows) {
+                const QImage strip = toQImage(
+                    review::renderComparisonRow(renderer, sources, row, "other", cell, cell));
+                for (int column = 0; column < 3; ++column) {
+                    images.push_back(strip.copy(column * cell, 0, cell, strip.height()));
+                }
+            }
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        if (self) {
+            QMetaObject::invokeMethod(
+                self.data(),
+                [self, generation, region, images, error] {
+                    if (self) {
+                        self->onComparisonImages(generation, region, images, error);
+                    }
+                },
+                Qt::QueuedConnection);
+        }
+    });
+}
+
+void ReviewWidget::onComparisonImages(unsigned generation, const QString& region,
+                                      const QList<QImage>& images, const QString& error) {
+    if (generation != generation_) {
+        return;
+    }
+    if (!error.isEmpty()) {
+        setMessage(tr("comparison images of %1: %2").arg(region, error));
+        return;
+    }
+    comparisonImages_[region] = images;
+    if (region == shownRegion()) {
+        for (int r = 0; r < compareGrid_->rowCount(); ++r) {
+            for (int column = 0; column < 3 && 3 * r + column < images.size(); ++column) {
+                if (QTableWidgetItem* item = compareGrid_->item(r, column)) {
+                    item->setIcon(QIcon(QPixmap::fromImage(images[3 * r + column])));
+                }
+            }
+        }
+    }
+    emit comparisonRendered(region, compareGrid_->rowCount());
 }
 
 bool ReviewWidget::exportTo(const QString& folder) {

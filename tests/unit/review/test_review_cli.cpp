@@ -6,10 +6,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "facemap/fec/mapping_table_io.hpp"
 #include "facemap/render/image.hpp"
+#include "facemap/review/review_data.hpp"
 
 namespace {
 
@@ -77,6 +80,127 @@ TEST(ReportCli, AProjectWithoutReviewNodeIsAnError) {
     EXPECT_EQ(facemap("report " + project.string() + " -o " + out.string(), out.string() + ".log"),
               1);
     EXPECT_NE(readText(out.string() + ".log").find("unknown-kind.fmproj"), std::string::npos);
+}
+
+// Every <img src> of a page: files that exist beside it and read as PNG images.
+int checkImages(const fs::path& page) {
+    const std::string html = readText(page);
+    const std::regex image("<img src=\"([^\"]+)\"");
+    int count = 0;
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), image);
+         it != std::sregex_iterator(); ++it) {
+        const fs::path file = page.parent_path() / (*it)[1].str();
+        EXPECT_TRUE(fs::exists(file)) << file;
+        if (fs::exists(file)) {
+            const fm::render::Image png = fm::render::readPng(file);
+            EXPECT_GT(png.width, 0) << file;
+        }
+        ++count;
+    }
+    return count;
+}
+
+// A small pipeline (jaw and left eyebrow, 2 swarms x 4 particles x 4 iterations) with
+// another PSO seed, written beside the test's output.
+fs::path smallProject(const fs::path& folder, int seed) {
+    nlohmann::json project = nlohmann::json::parse(
+        readText(fs::path(FACEMAP_TEST_DATA) / "pipelines/small-report.fmproj"));
+    for (nlohmann::json& node : project.at("nodes")) {
+        if (node.at("kind") == "pso-training") {
+            node["settings"]["seed"] = seed;
+        }
+    }
+    fs::create_directories(folder);
+    const fs::path file = folder / ("small-seed" + std::to_string(seed) + ".fmproj");
+    std::ofstream(file) << project.dump(1);
+    return file;
+}
+
+// `facemap run`: the Export node itself writes the report, its charts and every pair image.
+TEST(RunCli, TheExportNodeWritesTheReportAndItsImages) {
+    const fs::path out = fs::path(FACEMAP_BINARY_DIR) / "tests/review-run-export";
+    fs::remove_all(out);
+    const fs::path project = fs::path(FACEMAP_TEST_DATA) / "pipelines/small-report.fmproj";
+    ASSERT_EQ(facemap("run " + project.string() + " -o " + out.string(), out.string() + ".log"), 0)
+        << readText(out.string() + ".log");
+    ASSERT_TRUE(fs::exists(out / "report.html")) << readText(out.string() + ".log");
+    const fm::fec::MappingTable table = fm::fec::loadMappingTable(out / "mapping.json");
+    ASSERT_EQ(table.regions.size(), 2u);
+    int mapped = 0;
+    for (const fm::fec::RegionMapping& region : table.regions) {
+        mapped += region.parts.m1 - region.parts.failedForward;
+    }
+    ASSERT_GT(mapped, 0);
+    // The pair images, the parts chart and the training chart (the PSO node's history).
+    EXPECT_EQ(checkImages(out / "report.html"), mapped + 2);
+    EXPECT_TRUE(fs::exists(out / "training.png"));
+    EXPECT_TRUE(fs::exists(out / "pairs/jaw-001.png"));
+    EXPECT_NE(readText(out.string() + ".log").find("report.html"), std::string::npos);
+
+    // Report off: the tables only.
+    nlohmann::json off = nlohmann::json::parse(readText(project));
+    for (nlohmann::json& node : off.at("nodes")) {
+        if (node.at("kind") == "export") {
+            node["settings"]["report"] = false;
+        }
+    }
+    const fs::path quiet = out.string() + "-off";
+    fs::remove_all(quiet);
+    fs::create_directories(quiet);
+    std::ofstream(quiet / "off.fmproj") << off.dump(1);
+    ASSERT_EQ(facemap("run " + (quiet / "off.fmproj").string() + " -o " + (quiet / "out").string(),
+                      quiet.string() + ".log"),
+              0);
+    EXPECT_TRUE(fs::exists(quiet / "out/mapping.json"));
+    EXPECT_FALSE(fs::exists(quiet / "out/report.html"));
+}
+
+// `facemap report --compare`: two trainings (seeds 1 and 2) side by side in report.html.
+TEST(ReportCli, CompareAddsTheSideBySideSection) {
+    const fs::path out = fs::path(FACEMAP_BINARY_DIR) / "tests/review-report-compare";
+    fs::remove_all(out);
+    const fs::path first = smallProject(out, 1);
+    const fs::path second = smallProject(out, 2);
+    ASSERT_EQ(facemap("report " + second.string() + " -o " + (out / "seed2").string(),
+                      out.string() + "-2.log"),
+              0)
+        << readText(out.string() + "-2.log");
+    // The other run given as its output folder.
+    ASSERT_EQ(facemap("report " + first.string() + " -o " + (out / "seed1").string() +
+                          " --compare " + (out / "seed2").string(),
+                      out.string() + "-1.log"),
+              0)
+        << readText(out.string() + "-1.log");
+    const fm::fec::MappingTable one = fm::fec::loadMappingTable(out / "seed1/mapping.json");
+    const fm::fec::MappingTable two = fm::fec::loadMappingTable(out / "seed2/mapping.json");
+    int rows = 0;
+    int differing = 0;
+    const auto regions = fm::review::comparePairs(one, two);
+    for (const fm::review::RegionPairComparison& region : regions) {
+        rows += static_cast<int>(region.rows.size());
+        differing += region.differing();
+    }
+    ASSERT_EQ(regions.size(), 2u);
+    const std::string log = readText(out.string() + "-1.log");
+    EXPECT_NE(log.find(std::to_string(differing) + " of " + std::to_string(rows) + " rows differ"),
+              std::string::npos)
+        << log;
+    const std::string html = readText(out / "seed1/report.html");
+    EXPECT_NE(html.find("Side by side with"), std::string::npos);
+    std::size_t marked = 0;
+    for (std::size_t at = html.find("<tr class=\"differs\">"); at != std::string::npos;
+         at = html.find("<tr class=\"differs\">", at + 1)) {
+        ++marked;
+    }
+    EXPECT_EQ(marked, static_cast<std::size_t>(differing));
+    for (int k = 1; k <= static_cast<int>(regions[0].rows.size()); ++k) {
+        char file[64];
+        std::snprintf(file, sizeof file, "compare/jaw-%03d.png", k);
+        EXPECT_TRUE(fs::exists(out / "seed1" / file)) << file;
+    }
+    // A row image: source | this run | other run, 240 px cells.
+    EXPECT_EQ(fm::render::readPng(out / "seed1/compare/jaw-001.png").width, 720);
+    checkImages(out / "seed1/report.html");
 }
 
 }  // namespace

@@ -59,6 +59,8 @@ struct SettingSpec {
 };
 
 // What a running node sees: its settings, its inputs, progress and cancellation.
+class PipelineView;
+
 struct NodeContext {
     const nlohmann::json& settings;
     const std::vector<std::optional<PortValue>>& inputs;
@@ -67,6 +69,10 @@ struct NodeContext {
     std::function<void(const std::string&)> log;
     // Live data for views, e.g. topic "training" with each swarm's best per iteration.
     std::function<void(const std::string& topic, const nlohmann::json& data)> publish;
+    // The computing node and what lies upstream of it in this run (null outside a run), for
+    // nodes that describe how their input was made (Export's report draws the faces).
+    int node = 0;
+    const PipelineView* upstream = nullptr;
 };
 
 struct NodeKind {
@@ -111,6 +117,18 @@ struct Connection {
     NodeId toNode = 0;
     int toPort = 0;
     friend bool operator==(const Connection&, const Connection&) = default;
+};
+
+// Read-only access to nodes, their connections and computed outputs: the graph and an
+// evaluator's cache, or a run's own plan (what NodeContext::upstream gives a node).
+class PipelineView {
+public:
+    virtual ~PipelineView() = default;
+    [[nodiscard]] virtual std::string kindOf(NodeId node) const = 0;  // "" when unknown
+    [[nodiscard]] virtual std::optional<Connection> inputConnection(NodeId node,
+                                                                    int port) const = 0;
+    // Empty unless the node is up to date.
+    [[nodiscard]] virtual std::optional<PortValue> output(NodeId node, int port) const = 0;
 };
 
 // Observers hear of every change so views and caches can follow. nodeChanged is a change

@@ -23,11 +23,20 @@ struct Analysis {
     std::vector<fec::RegionProblem> problems;  // one per region, in the order asked for
 };
 
+// One region's PSO run: the best swarm's best fitness so far and the swarms' median, per
+// iteration (what the training chart of a report draws).
+struct TrainingHistory {
+    std::vector<double> iterations;
+    std::vector<double> best;
+    std::vector<double> median;
+};
+
 // PortType::Parameters: the 32 controlled parameters per region, and how they were found.
 struct TrainedParameters {
     std::map<std::string, fec::MappingParameters> regions;
-    std::map<std::string, double> bestFitness;  // per region, when trained
-    std::string origin;                         // "manual defaults", "constrained PSO ..."
+    std::map<std::string, double> bestFitness;       // per region, when trained
+    std::map<std::string, TrainingHistory> history;  // per region, when trained
+    std::string origin;                              // "manual defaults", "constrained PSO ..."
 };
 
 // PortType::Mapping and PortType::Review: the lookup tables (Review: after supervisor

@@ -5,10 +5,12 @@
 // beside the page, named relative to it.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "facemap/fec/mapping_table.hpp"
+#include "facemap/review/review_data.hpp"
 
 namespace fm::review {
 
@@ -22,6 +24,14 @@ struct ReportRegionImages {
     std::vector<ReportImage> images;
 };
 
+// A second run beside this one: per region the numbers and the pair rows, differing rows
+// marked, each row with an image (source | this run's target | the other's) when drawn.
+struct ReportComparison {
+    std::string caption;  // where the other run came from
+    std::vector<RegionPairComparison> regions;
+    std::vector<std::vector<std::string>> rowImages;  // per region, per row; may be empty
+};
+
 struct ReportContent {
     std::string title = "FaceMap mapping report";
     std::string parametersOrigin;        // "constrained PSO, 3 x 10 ...", "manual defaults"
@@ -29,6 +39,7 @@ struct ReportContent {
     std::vector<ReportImage> charts;
     std::vector<ReportRegionImages> regionImages;
     std::vector<std::string> files;  // other files written beside it (mapping.json, .csv)
+    std::optional<ReportComparison> comparison;
 };
 
 // Escapes & < > " ' for text and attribute values.

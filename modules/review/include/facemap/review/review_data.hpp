@@ -5,6 +5,7 @@
 // runs side by side, and where in a pipeline the pieces of a review come from.
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -15,7 +16,6 @@
 #include "facemap/core/region.hpp"
 #include "facemap/fec/mapping_table.hpp"
 #include "facemap/pipeline/evaluator.hpp"
-#include "facemap/pipeline/mapping_values.hpp"
 #include "facemap/pipeline/mapping_values.hpp"
 
 namespace fm::review {
@@ -61,6 +61,32 @@ struct RunComparison {
 [[nodiscard]] std::vector<RunComparison> compareRuns(const fec::MappingTable& first,
                                                      const fec::MappingTable& second);
 
+// Two runs' pair grids side by side: per region one row per source expression of either run
+// (the first run's forward order, then any only the second lists), with each run's target.
+struct PairComparisonRow {
+    fec::ExpressionRef source;
+    bool inFirst = false;  // the run lists this source expression for the region
+    bool inSecond = false;
+    std::optional<fec::ExpressionRef> first;  // the run's target; empty: failed or not listed
+    std::optional<fec::ExpressionRef> second;
+    bool differs = false;  // listed by one run only, failed in one only, or other targets
+};
+struct RegionPairComparison {
+    std::string region;
+    std::optional<fec::FitnessParts> first;  // empty: the run did not map the region
+    std::optional<fec::FitnessParts> second;
+    std::vector<PairComparisonRow> rows;
+    [[nodiscard]] int differing() const;
+};
+// Regions as compareRuns orders them.
+[[nodiscard]] std::vector<RegionPairComparison> comparePairs(const fec::MappingTable& first,
+                                                             const fec::MappingTable& second);
+// The mapping table of a second run: the file itself, or a run's output folder holding one
+// (mapping.json, else the only *.json that is a mapping table). Throws fm::Error naming it.
+[[nodiscard]] std::filesystem::path comparisonTableFile(const std::filesystem::path& fileOrFolder);
+// Same expression: same label and the same non-zero parameter values.
+[[nodiscard]] bool sameExpression(const fec::ExpressionRef& a, const fec::ExpressionRef& b);
+
 // What a review needs, found upstream of a Review node in an evaluated pipeline.
 struct ReviewSources {
     pipeline::NodeId reviewNode = 0;
@@ -72,6 +98,7 @@ struct ReviewSources {
     std::optional<pipeline::PortValue> targetSet;
     std::optional<pipeline::PortValue> sourceLabels;  // RegionSet (Label regions outputs)
     std::optional<pipeline::PortValue> targetLabels;
+    std::optional<pipeline::PortValue> parameters;  // TrainedParameters, when connected
 
     [[nodiscard]] bool ready() const { return result.has_value(); }
     [[nodiscard]] const pipeline::MappingResult& mapping() const;
@@ -90,6 +117,9 @@ struct ReviewSources {
 [[nodiscard]] ReviewSources collectReviewSources(const pipeline::Graph& graph,
                                                  const pipeline::Evaluator& evaluator,
                                                  pipeline::NodeId reviewNode);
+// The same through any view of a pipeline (an Export node's upstream while it runs).
+[[nodiscard]] ReviewSources collectReviewSources(const pipeline::PipelineView& view,
+                                                 pipeline::NodeId reviewNode);
 
 }  // namespace fm::review
 
@@ -105,5 +135,7 @@ struct TrainingCurve {
 using TrainingCurves = std::vector<std::pair<std::string, TrainingCurve>>;  // event order
 // Throws fm::Error naming the field when an event lacks one.
 void addTrainingEvent(TrainingCurves& curves, const nlohmann::json& event);
+// The curves the PSO node kept in its output (empty without a trained parameters input).
+[[nodiscard]] TrainingCurves trainingCurvesOf(const ReviewSources& sources);
 
 }  // namespace fm::review

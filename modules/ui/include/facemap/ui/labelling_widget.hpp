@@ -23,11 +23,13 @@ class QListWidget;
 class QRubberBand;
 class QSlider;
 class QSpinBox;
+class QTabWidget;
 class QUndoStack;
 class QAction;
 
 namespace fm::ui {
 
+class BrushCursor;
 class FaceViewport;
 
 class LabellingWidget : public QWidget {
@@ -52,8 +54,13 @@ class LabellingWidget : public QWidget {
     // Removing instead of adding (also: shift held during a gesture).
     void setRemoving(bool removing);
     [[nodiscard]] bool removing() const { return removing_; }
-    void setBrushRadius(int pixels);
+    void setBrushRadius(int pixels);  // also Ctrl+wheel over the face and the slider
     [[nodiscard]] int brushRadius() const;
+    // The circle drawn over the viewport while the brush is the tool (viewport pixels).
+    [[nodiscard]] bool brushCursorVisible() const;
+    [[nodiscard]] QPoint brushCursorCentre() const;
+    [[nodiscard]] int brushCursorRadius() const;
+    [[nodiscard]] QSlider* brushSlider() const { return brushSlider_; }
 
     // Each is one undo step; false (and a message in the status line) when refused.
     bool createRegion(const QString& name);
@@ -76,6 +83,7 @@ class LabellingWidget : public QWidget {
 
     [[nodiscard]] int lastPickedVertex() const { return lastPicked_; }
     [[nodiscard]] QString statusText() const;
+    [[nodiscard]] QTabWidget* sideTabs() const { return sideTabs_; }
     [[nodiscard]] QListWidget* regionList() const { return regionList_; }
 
     // Labels documents (facemap.regions). False with the error in the status line.
@@ -119,6 +127,9 @@ class LabellingWidget : public QWidget {
     QListWidget* regionList_ = nullptr;
     QLabel* status_ = nullptr;
     QSpinBox* brushRadius_ = nullptr;
+    QSlider* brushSlider_ = nullptr;
+    BrushCursor* brushCursor_ = nullptr;
+    QTabWidget* sideTabs_ = nullptr;
     QCheckBox* frontOnly_ = nullptr;
     std::vector<bool> onTriangle_;  // vertices no triangle uses are never hidden
     QButtonGroup* tools_ = nullptr;

@@ -9,6 +9,7 @@
 #include <QString>
 
 #include "facemap/pipeline/graph.hpp"
+#include "facemap/review/report_images.hpp"
 #include "facemap/review/review_data.hpp"
 
 class QDockWidget;
@@ -28,8 +29,9 @@ class ReviewDocks : public QObject {
     [[nodiscard]] QDockWidget* labellingDock() const { return labellingDock_; }
     [[nodiscard]] QDockWidget* reviewDock() const { return reviewDock_; }
 
-    // The n-th Label regions node (0: usually the source's); false if it or its face has not
-    // run yet.
+    // The n-th Label regions node (0: usually the source's). When its face is not loaded yet,
+    // runs only the nodes that load it (not the whole pipeline) and opens it when they are
+    // done: true when the face is shown or on its way, false if there is no such node.
     bool labelFace(int labelNodeIndex);
     // Shows the Review node's current result.
     void refreshReview();
@@ -41,8 +43,13 @@ class ReviewDocks : public QObject {
     QDockWidget* labellingDock_ = nullptr;
     QDockWidget* reviewDock_ = nullptr;
     pipeline::NodeId labelNode_ = 0;
+    int pendingLabelIndex_ = -1;  // waiting for its face to load
     review::TrainingCurves curves_;
 };
+
+// Runs a job on the GUI thread for a worker (the Export node's charts are widgets), waiting
+// for it while `progress` says the run goes on; a cancelled run never runs the job.
+[[nodiscard]] review::WidgetThreadRunner guiThreadRunner();
 
 // What main_window.cpp calls once: the docks, owned by the window.
 ReviewDocks* attachReviewDocks(MainWindow& window);

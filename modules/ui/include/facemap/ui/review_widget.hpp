@@ -41,7 +41,13 @@ class ReviewWidget : public QWidget {
 
     // The second run of the side-by-side comparison: a mapping table, e.g. another training's.
     void setComparison(const fec::MappingTable& other, const QString& caption);
-    bool loadComparison(const QString& path);  // a facemap.mapping-table file
+    // A facemap.mapping-table file, or a run's output folder holding one.
+    bool loadComparison(const QString& path);
+    // The shown region's pairs of both runs, row by row (source | this run | other run);
+    // rows that differ have a red background and Qt::UserRole + 1 true on every cell.
+    [[nodiscard]] QTableWidget* compareGrid() const { return compareGrid_; }
+    // True once the shown region's comparison images are in the grid.
+    [[nodiscard]] bool comparisonImagesReady() const;
 
     void showRegion(const QString& region);
     [[nodiscard]] QString shownRegion() const;
@@ -68,12 +74,17 @@ class ReviewWidget : public QWidget {
   signals:
     void overridesEdited(int reviewNode, const QStringList& lines);
     void thumbnailsRendered(const QString& region, int count);
+    void comparisonRendered(const QString& region, int rows);
     void exported(const QString& report);
 
   private:
     void fillRegion();
     void fillLookupTable();
     void fillComparison();
+    void fillCompareGrid();
+    void startComparisonImages(const QString& region);
+    void onComparisonImages(unsigned generation, const QString& region, const QList<QImage>& images,
+                            const QString& error);
     void fillError();
     void startThumbnails(const QString& region);
     void onThumbnails(unsigned generation, const QString& region, const QList<QImage>& images,
@@ -85,6 +96,8 @@ class ReviewWidget : public QWidget {
     std::vector<review::RegionPairs> pairs_;
     std::map<QString, QList<QImage>> thumbnails_;
     std::optional<fec::MappingTable> other_;
+    std::vector<review::RegionPairComparison> pairComparison_;
+    std::map<QString, QList<QImage>> comparisonImages_;  // 3 per row
     QString otherCaption_;
     unsigned generation_ = 0;
     QThreadPool pool_;
@@ -96,6 +109,8 @@ class ReviewWidget : public QWidget {
     QListWidget* failedList_ = nullptr;
     QTableWidget* lookupTable_ = nullptr;
     QTableWidget* comparison_ = nullptr;
+    QTableWidget* compareGrid_ = nullptr;
+    QLabel* compareLegend_ = nullptr;
     FaceViewport* errorViewport_ = nullptr;
     QLabel* errorLegend_ = nullptr;
     QLabel* status_ = nullptr;

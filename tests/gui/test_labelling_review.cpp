@@ -369,6 +369,10 @@ class TestLabellingReview : public QObject {
         window.runPipeline();
         QVERIFY(finished.wait(120000));
         const fm::fec::MappingTable exported = fm::fec::loadMappingTable(out / "mapping.json");
+        // The Export node of the studio's run wrote the report and its images too.
+        QVERIFY(fs::exists(out / "report.html"));
+        QVERIFY(fs::exists(out / "training.png"));
+        QVERIFY(!QImage(QString::fromStdString((out / "pairs/mouth-001.png").string())).isNull());
         QCOMPARE(exported.combined.at(1).source.label, label);
         QCOMPARE(exported.combined.at(1).target.size(), std::size_t{1});
         QCOMPARE(exported.combined.at(1).target[0].second, 0.25);

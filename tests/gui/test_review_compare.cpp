@@ -121,6 +121,13 @@ class TestReviewCompare : public QObject {
                 differing += differs ? 1 : 0;
             }
             differingRegions += differing > 0 ? 1 : 0;
+            for (int row = 0; row < grid->rowCount(); ++row) {  // show a differing row
+                if (grid->item(row, 1)->data(Qt::UserRole + 1).toBool()) {
+                    grid->scrollToItem(grid->item(row, 0), QAbstractItemView::PositionAtTop);
+                    break;
+                }
+            }
+            QTest::qWait(100);
             widget.grab().save(QString::fromStdString(
                 out("review-compare-" + region.toStdString() + ".png").string()));
         }

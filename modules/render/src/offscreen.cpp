@@ -42,6 +42,12 @@ std::mutex& displayMutex() {
     static std::mutex mutex;
     return mutex;
 }
+// VTK's FreeType text cache (captions) is one per process and not thread-safe: renderers on
+// different threads (the review's thumbnails, an Export node's report) take turns.
+std::mutex& renderMutex() {
+    static std::mutex mutex;
+    return mutex;
+}
 std::map<EGLDisplay, int>& displayUsers() {
     static std::map<EGLDisplay, int> users;
     return users;
@@ -267,6 +273,7 @@ struct OffscreenRenderer::Impl {
 
     // Renders whatever renderers are in the window and reads the colour buffer back.
     Image renderAndRead(int width, int height) {
+        const std::lock_guard lock(renderMutex());
         egl.makeCurrent();
         window->SetSize(width, height);
         window->Render();

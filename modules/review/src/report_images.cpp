@@ -119,7 +119,7 @@ void writeCharts(const fec::MappingTable& table, const TrainingCurves& curves,
 
 render::Image renderComparisonRow(render::OffscreenRenderer& renderer, const ReviewSources& sources,
                                   const PairComparisonRow& row, const std::string& otherCaption,
-                                  int cellWidth, int cellHeight) {
+                                  int cellWidth, int cellHeight, bool captions) {
     const FaceModel* sourceFace = sources.sourceModel();
     const FaceModel* targetFace = sources.targetModel();
     const ExpressionSet* sourceSet = sources.sourceExpressions();
@@ -147,6 +147,11 @@ render::Image renderComparisonRow(render::OffscreenRenderer& renderer, const Rev
     };
     auto first = targetScene(row.inFirst, row.first, "this run");
     auto second = targetScene(row.inSecond, row.second, otherCaption);
+    if (!captions) {
+        for (render::FaceScene* scene : {source.get(), first.get(), second.get()}) {
+            scene->setCaption("", 13);
+        }
+    }
     return renderer.renderGrid({source.get(), first.get(), second.get()}, 3, cellWidth, cellHeight);
 }
 

@@ -600,8 +600,8 @@ void ReviewWidget::startComparisonImages(const QString& region) {
         try {
             render::OffscreenRenderer renderer;
             for (const review::PairComparisonRow& row : rows) {
-                const QImage strip = toQImage(
-                    review::renderComparisonRow(renderer, sources, row, "other", cell, cell));
+                const QImage strip = toQImage(review::renderComparisonRow(
+                    renderer, sources, row, "other", cell, cell, false));
                 for (int column = 0; column < 3; ++column) {
                     images.push_back(strip.copy(column * cell, 0, cell, strip.height()));
                 }

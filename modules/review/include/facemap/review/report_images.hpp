@@ -30,7 +30,8 @@ namespace fm::review {
                                                 const ReviewSources& sources,
                                                 const PairComparisonRow& row,
                                                 const std::string& otherCaption,
-                                                int cellWidth = 240, int cellHeight = 220);
+                                                int cellWidth = 240, int cellHeight = 220,
+                                                bool captions = true);
 
 // Runs a job where Qt widgets may be made (the charts are QCustomPlot widgets): the GUI
 // thread of a studio, the calling thread of the CLI. Empty: the calling thread. While it

@@ -5,6 +5,7 @@ add_dependencies(test_review candide3 waters)
 if(TARGET facemap_review_images)
   # facemap report: the CLI writes report.html, the tables and every pair image.
   facemap_test(test_review_cli SOURCES test_review_cli.cpp
-               LIBRARIES FaceMap::fec_io FaceMap::render FaceMap::review)
+               LIBRARIES FaceMap::fec_io FaceMap::render FaceMap::review FaceMap::review_images
+                         FaceMap::pipeline FaceMap::plugin)
   add_dependencies(test_review_cli facemap candide3 waters)
 endif()

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,8 +11,14 @@
 #include <regex>
 #include <sstream>
 
+#include "facemap/core/progress.hpp"
 #include "facemap/fec/mapping_table_io.hpp"
+#include "facemap/pipeline/evaluator.hpp"
+#include "facemap/pipeline/node_kinds.hpp"
+#include "facemap/pipeline/project.hpp"
+#include "facemap/plugin/plugin_manager.hpp"
 #include "facemap/render/image.hpp"
+#include "facemap/review/report_images.hpp"
 #include "facemap/review/review_data.hpp"
 
 namespace {
@@ -153,6 +160,49 @@ TEST(RunCli, TheExportNodeWritesTheReportAndItsImages) {
               0);
     EXPECT_TRUE(fs::exists(quiet / "out/mapping.json"));
     EXPECT_FALSE(fs::exists(quiet / "out/report.html"));
+}
+
+// The export reports its progress per image, in order, to 1; a false answer stops it with
+// fm::Cancelled before the page is written.
+TEST(ReviewExport, ProgressRisesToOneAndCancelStopsIt) {
+    auto plugins = std::make_shared<fm::PluginManager>();
+    plugins->loadDefaults();
+    const fm::pipeline::NodeRegistry registry = fm::pipeline::standardNodeRegistry(plugins);
+    fm::pipeline::Graph graph(registry);
+    fm::pipeline::loadProject(fs::path(FACEMAP_TEST_DATA) / "pipelines/small-report.fmproj", graph);
+    const fm::pipeline::NodeId review = fm::review::findNodeOfKind(graph, "review");
+    fm::pipeline::Evaluator evaluator(graph);
+    ASSERT_TRUE(evaluator.run({review}));
+    const fm::review::ReviewSources sources =
+        fm::review::collectReviewSources(graph, evaluator, review);
+    ASSERT_TRUE(sources.ready());
+
+    const fs::path out = fs::path(FACEMAP_BINARY_DIR) / "tests/review-export-progress";
+    fs::remove_all(out);
+    std::vector<double> fractions;
+    fm::review::ExportOptions options;
+    options.progress = [&](double fraction, std::string_view) {
+        fractions.push_back(fraction);
+        return true;
+    };
+    const fm::review::ExportSummary summary =
+        fm::review::writeReviewExport(sources, fm::review::trainingCurvesOf(sources), out, options);
+    ASSERT_GE(fractions.size(), static_cast<std::size_t>(summary.pairImages + 2));
+    EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+    EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+    EXPECT_EQ(summary.charts, 2);  // the PSO node's history gives the training chart
+
+    const fs::path stopped = out.string() + "-cancelled";
+    fs::remove_all(stopped);
+    int calls = 0;
+    options.progress = [&](double, std::string_view) { return ++calls < 5; };
+    EXPECT_THROW((void)fm::review::writeReviewExport(sources, {}, stopped, options), fm::Cancelled);
+    EXPECT_FALSE(fs::exists(stopped / "report.html"));
+    int written = 0;
+    for (const auto& entry : fs::directory_iterator(stopped / "pairs")) {
+        written += entry.path().extension() == ".png" ? 1 : 0;
+    }
+    EXPECT_EQ(written, 3);  // calls 2, 3 and 4 came before images 1, 2 and 3
 }
 
 // `facemap report --compare`: two trainings (seeds 1 and 2) side by side in report.html.

@@ -129,6 +129,9 @@ std::string htmlReport(const fec::MappingTable& table, const ReportContent& cont
         html << " Mapping parameters: " << escapeHtml(content.parametersOrigin) << ".";
     }
     html << "</p>\n";
+    if (!content.note.empty()) {
+        html << "<p class=\"note\">" << escapeHtml(content.note) << "</p>\n";
+    }
     if (!content.files.empty()) {
         html << "<p>Files:";
         for (const std::string& file : content.files) {

@@ -238,8 +238,14 @@ ExportSummary writeReviewExport(const ReviewSources& sources, const TrainingCurv
     }
     done += 2.0;
 
+    // A pipeline whose faces are not at hand (none upstream) still gets its tables and charts.
+    const bool canDraw = sources.sourceModel() && sources.targetModel() &&
+                         sources.sourceExpressions() && sources.targetExpressions();
+    if (!canDraw) {
+        content.note = "No pair images: the faces the mapping came from are not in the pipeline.";
+    }
     render::OffscreenRenderer renderer;
-    for (const RegionPairs& pairs : allPairs) {
+    for (const RegionPairs& pairs : canDraw ? allPairs : std::vector<RegionPairs>{}) {
         ReportRegionImages images{pairs.region, {}};
         for (std::size_t k = 0; k < pairs.mapped.size(); ++k) {
             checkProgress(options.progress, done / total, pairs.region);
@@ -257,7 +263,12 @@ ExportSummary writeReviewExport(const ReviewSources& sources, const TrainingCurv
         content.regionImages.push_back(std::move(images));
     }
 
-    if (options.compareWith) {
+    if (options.compareWith && !canDraw) {
+        ReportComparison section;
+        section.caption = options.compareCaption.empty() ? "the other run" : options.compareCaption;
+        section.regions = std::move(comparison);
+        content.comparison = std::move(section);
+    } else if (options.compareWith) {
         ReportComparison section;
         section.caption = options.compareCaption.empty() ? "the other run" : options.compareCaption;
         std::filesystem::create_directories(folder / "compare");

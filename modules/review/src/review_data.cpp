@@ -338,12 +338,15 @@ ReviewSources collectReviewSources(const pipeline::PipelineView& view,
     sources.targetSet = input(node, 2);
     sources.targetLabels = input(node, 3);
     const auto faceOf = [&](pipeline::NodeId expressions) -> std::optional<pipeline::PortValue> {
-        // Extract <- Load face; anything else in between is followed by its first input.
-        pipeline::NodeId upstream = expressions;
-        while (upstream != 0 && view.kindOf(upstream) != pipeline::loadFaceKindId) {
-            upstream = from(upstream, 0);
+        // Extract <- Load face, or a Robot face's own face port; anything else in between is
+        // followed by its first input.
+        for (pipeline::NodeId upstream = expressions; upstream != 0; upstream = from(upstream, 0)) {
+            auto value = view.output(upstream, 0);
+            if (value && value->type == pipeline::PortType::Face) {
+                return value;
+            }
         }
-        return upstream == 0 ? std::nullopt : view.output(upstream, 0);
+        return std::nullopt;
     };
     sources.sourceFace = faceOf(from(node, 0));
     sources.targetFace = faceOf(from(node, 2));

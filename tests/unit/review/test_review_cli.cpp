@@ -205,6 +205,32 @@ TEST(ReviewExport, ProgressRisesToOneAndCancelStopsIt) {
     EXPECT_EQ(written, 3);  // calls 2, 3 and 4 came before images 1, 2 and 3
 }
 
+// Without the faces upstream (a table alone) the export still writes the tables, the charts
+// and the page, which says why it has no pair images.
+TEST(ReviewExport, WithoutFacesTheReportSaysWhyThereAreNoPairImages) {
+    const fs::path out = fs::path(FACEMAP_BINARY_DIR) / "tests/review-export-no-faces";
+    fs::remove_all(out);
+    fm::pipeline::MappingResult reviewed;
+    reviewed.table.sourceFace = "src";
+    reviewed.table.targetFace = "tgt";
+    fm::fec::RegionMapping jaw;
+    jaw.region = "jaw";
+    jaw.parts.fitness = 1.5;
+    fm::fec::MappingPair pair;
+    pair.source.label = "open@1";
+    pair.target = fm::fec::ExpressionRef{0, "drop@1", "drop", 1.0, {{"drop", 1.0}}};
+    jaw.forward = {pair};
+    reviewed.table.regions = {jaw};
+    fm::review::ReviewSources sources;
+    sources.result = fm::pipeline::PortValue::make(fm::pipeline::PortType::Review, reviewed);
+    const fm::review::ExportSummary summary = fm::review::writeReviewExport(sources, {}, out);
+    EXPECT_EQ(summary.pairImages, 0);
+    EXPECT_EQ(summary.charts, 1);  // fitness parts; no training history given
+    EXPECT_TRUE(fs::exists(out / "mapping.csv"));
+    EXPECT_NE(readText(out / "report.html").find("No pair images"), std::string::npos);
+    EXPECT_EQ(checkImages(out / "report.html"), 1);
+}
+
 // `facemap report --compare`: two trainings (seeds 1 and 2) side by side in report.html.
 TEST(ReportCli, CompareAddsTheSideBySideSection) {
     const fs::path out = fs::path(FACEMAP_BINARY_DIR) / "tests/review-report-compare";

@@ -40,6 +40,7 @@ struct ReportContent {
     std::vector<ReportRegionImages> regionImages;
     std::vector<std::string> files;  // other files written beside it (mapping.json, .csv)
     std::optional<ReportComparison> comparison;
+    std::string note;  // shown under the title, e.g. why there are no pair images
 };
 
 // Escapes & < > " ' for text and attribute values.

@@ -274,6 +274,15 @@ TEST(ReportCli, CompareAddsTheSideBySideSection) {
         std::snprintf(file, sizeof file, "compare/jaw-%03d.png", k);
         EXPECT_TRUE(fs::exists(out / "seed1" / file)) << file;
     }
+    // A second run that is not there: exit 1 naming it, before anything runs.
+    const fs::path missing = out / "no-such-run";
+    EXPECT_EQ(facemap("report " + first.string() + " -o " + (out / "bad").string() + " --compare " +
+                          missing.string(),
+                      out.string() + "-bad.log"),
+              1);
+    EXPECT_NE(readText(out.string() + "-bad.log").find(missing.string()), std::string::npos);
+    EXPECT_FALSE(fs::exists(out / "bad/report.html"));
+
     // A row image: source | this run | other run, 240 px cells.
     EXPECT_EQ(fm::render::readPng(out / "seed1/compare/jaw-001.png").width, 720);
     checkImages(out / "seed1/report.html");

@@ -60,3 +60,8 @@ add_dependencies(test_gui_labelling_review candide3 waters)
 facemap_gui_test(test_gui_robot_panel SOURCES test_robot_panel.cpp
                  LIBRARIES FaceMap::ui FaceMap::render FaceMap::plugin)
 add_dependencies(test_gui_robot_panel sim_robot serial_servo candide3)
+
+# Two runs' pair grids side by side; labelling without a run; the brush circle; a narrow dock.
+facemap_gui_test(test_gui_review_compare SOURCES test_review_compare.cpp
+                 LIBRARIES FaceMap::ui FaceMap::review FaceMap::plugin FaceMap::io FaceMap::fec_io)
+add_dependencies(test_gui_review_compare candide3 waters)

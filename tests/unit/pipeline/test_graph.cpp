@@ -1,22 +1,23 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <thread>
-#include <unistd.h>
 
 #include "facemap/core/error.hpp"
 #include "facemap/pipeline/evaluator.hpp"
 #include "facemap/pipeline/graph.hpp"
 #include "facemap/pipeline/project.hpp"
+#include "toy_node_kinds.hpp"
 
 namespace fm::pipeline {
 namespace {
 
-// Toy kinds over numbers carried as "Face" values: source -> add -> sink, plus a kind of
-// another port type to test mismatches, and a slow kind to test cancel.
+// The toy kinds (tests/support/toy_node_kinds.hpp) after a number source: source -> add ->
+// sink, a kind of another port type to test mismatches, and a slow kind to test cancel.
 NodeRegistry makeRegistry(std::atomic<bool>* slowStarted = nullptr) {
     NodeRegistry registry;
     NodeKind source;
@@ -29,58 +30,10 @@ NodeRegistry makeRegistry(std::atomic<bool>* slowStarted = nullptr) {
             PortValue::make(PortType::Face, context.settings["value"].get<double>())};
     };
     registry.add(source);
-
-    NodeKind add;
-    add.id = "add";
-    add.title = "Add";
-    add.inputs = {{"a", PortType::Face}, {"b", PortType::Face}};
-    add.optionalInputs = {false, true};
-    add.outputs = {{"sum", PortType::Face}};
-    add.compute = [](const NodeContext& context) {
-        double sum = context.inputs[0]->as<double>();
-        if (context.inputs[1]) {
-            sum += context.inputs[1]->as<double>();
-        }
-        return std::vector<PortValue>{PortValue::make(PortType::Face, sum)};
-    };
-    registry.add(add);
-
-    NodeKind fail;
-    fail.id = "fail";
-    fail.title = "Fail";
-    fail.inputs = {{"in", PortType::Face}};
-    fail.outputs = {{"out", PortType::Face}};
-    fail.compute = [](const NodeContext&) -> std::vector<PortValue> {
-        throw Error("the node broke on purpose");
-    };
-    registry.add(fail);
-
-    NodeKind regions;
-    regions.id = "regions";
-    regions.title = "Regions";
-    regions.inputs = {{"labels", PortType::Regions}};
-    regions.outputs = {};
-    regions.compute = [](const NodeContext&) { return std::vector<PortValue>{}; };
-    registry.add(regions);
-
-    NodeKind slow;
-    slow.id = "slow";
-    slow.title = "Slow";
-    slow.inputs = {{"in", PortType::Face}};
-    slow.outputs = {{"out", PortType::Face}};
-    slow.compute = [slowStarted](const NodeContext& context) -> std::vector<PortValue> {
-        if (slowStarted) {
-            *slowStarted = true;
-        }
-        for (int i = 0; i < 10000; ++i) {
-            if (!context.progress(i / 10000.0, "working")) {
-                throw Cancelled{};
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        }
-        return {*context.inputs[0]};
-    };
-    registry.add(slow);
+    registry.add(test::toy::addKind());
+    registry.add(test::toy::failKind());
+    registry.add(test::toy::regionsKind());
+    registry.add(test::toy::slowKind(10000, {}, slowStarted));
     return registry;
 }
 

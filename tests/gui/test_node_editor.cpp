@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFontMetricsF>
 #include <QGraphicsItem>
 #include <QLineEdit>
 #include <QListWidget>
@@ -99,6 +100,7 @@ class TestNodeEditor : public QObject {
     void wheelZoomsMiddleDragPansAndFitShowsEverything();
     void spaceDragPansInsteadOfMovingNodes();
     void badgeFollowsNodeStatus();
+    void nodeIsWideEnoughForItsWholeTitle();
 };
 
 void TestNodeEditor::buildsTheSceneFromTheGraphBuiltInCode() {
@@ -577,6 +579,31 @@ void TestNodeEditor::badgeFollowsNodeStatus() {
     QVERIFY(item != nullptr);
     QVERIFY2(item->toolTip().contains("no face file"), qPrintable(item->toolTip()));
     QVERIFY(item->toolTip().contains("failed"));
+}
+
+void TestNodeEditor::nodeIsWideEnoughForItsWholeTitle() {
+    Editor e(registry_);
+    const int node = e.model.addNode("add", {0, 0});
+    const double narrowest = e.scene.nodeRect(node).width();
+    const double outputX = e.scene.portPosition(node, true, 0)->x();
+
+    // Wider than the narrowest node at the default zoom: the box grows, the output port with it.
+    const QString title = "Dynamic analysis of the source expressions";
+    e.model.setTitle(node, title.toStdString());
+    QFont bold = e.scene.font();
+    bold.setBold(true);
+    const double titleWidth = QFontMetricsF(bold).horizontalAdvance(title);
+    QVERIFY(titleWidth > narrowest);
+    const double wide = e.scene.nodeRect(node).width();
+    QVERIFY2(wide >= titleWidth + 20, qPrintable(QString("%1 < %2").arg(wide).arg(titleWidth)));
+    QCOMPARE(e.scene.portPosition(node, true, 0)->x(), outputX + (wide - narrowest));
+    QCOMPARE(e.scene.portPosition(node, false, 0)->x(), 0.0);
+
+    // A short title (and undo) bring the narrowest box back.
+    e.model.setTitle(node, "Add");
+    QCOMPARE(e.scene.nodeRect(node).width(), narrowest);
+    e.model.undoStack()->undo();
+    QCOMPARE(e.scene.nodeRect(node).width(), wide);
 }
 
 QTEST_MAIN(TestNodeEditor)

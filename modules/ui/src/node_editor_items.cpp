@@ -5,6 +5,7 @@
 #include <QPainterPathStroker>
 #include <QStyleOptionGraphicsItem>
 #include <algorithm>
+#include <cmath>
 
 #include "facemap/ui/node_editor_scene.hpp"
 
@@ -44,6 +45,7 @@ NodeItem::NodeItem(NodeEditorScene& scene, const pipeline::Graph& graph, pipelin
     setAcceptHoverEvents(true);
     setZValue(1);
     setPos(node.x, node.y);
+    width_ = widthForTitle();
     for (int i = 0; i < std::ssize(kind.inputs); ++i) {
         inputs_.push_back(new PortItem(this, false, i, kind.inputs[static_cast<std::size_t>(i)]));
     }
@@ -58,10 +60,16 @@ double NodeItem::height() const {
     return layout::portTop + rows * layout::portRow + layout::badgeHeight + 4.0;
 }
 
+double NodeItem::widthForTitle() const {
+    QFont titleFont = scene_.font();
+    titleFont.setBold(true);
+    const double titleWidth = QFontMetricsF(titleFont).horizontalAdvance(title_);
+    return std::max(layout::nodeWidth, std::ceil(titleWidth + 2 * layout::titleMargin + 2));
+}
+
 QRectF NodeItem::boundingRect() const {
     // A little room for the selection outline and the ports that stick out.
-    return QRectF(-layout::portRadius - 2, -2, layout::nodeWidth + 2 * layout::portRadius + 4,
-                  height() + 4);
+    return QRectF(-layout::portRadius - 2, -2, width_ + 2 * layout::portRadius + 4, height() + 4);
 }
 
 PortItem* NodeItem::port(bool output, int index) const {
@@ -72,6 +80,15 @@ PortItem* NodeItem::port(bool output, int index) const {
 
 void NodeItem::setTitle(const QString& title) {
     title_ = title;
+    const double width = widthForTitle();
+    if (width != width_) {
+        prepareGeometryChange();
+        width_ = width;
+        for (PortItem* output : outputs_) {
+            output->placeOnNode();
+        }
+        scene_.updateConnectionsOf(id_);
+    }
     updateToolTip();
     update();
 }
@@ -96,7 +113,7 @@ void NodeItem::updateToolTip() {
 
 void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
                      QWidget* /*widget*/) {
-    const QRectF body(0, 0, layout::nodeWidth, height());
+    const QRectF body(0, 0, width_, height());
     // Zoomed far out (a whole pipeline fitted into a small window), small text is noise:
     // the title grows to fill its bar and port and badge texts are left out.
     const double detail = option->levelOfDetailFromTransform(painter->worldTransform());
@@ -112,20 +129,27 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
 
     QPainterPath header;
     header.setFillRule(Qt::WindingFill);
-    header.addRoundedRect(QRectF(0, 0, layout::nodeWidth, layout::headerHeight), 7, 7);
-    header.addRect(QRectF(0, layout::headerHeight - 8, layout::nodeWidth, 8));
+    header.addRoundedRect(QRectF(0, 0, width_, layout::headerHeight), 7, 7);
+    header.addRect(QRectF(0, layout::headerHeight - 8, width_, 8));
     painter->setBrush(accent_.darker(135));
     painter->drawPath(header.simplified());
 
     const QFont baseFont = painter->font();
     QFont titleFont = baseFont;
     titleFont.setBold(true);
+    const QRectF titleRect(layout::titleMargin, 0, width_ - 2 * layout::titleMargin,
+                           layout::headerHeight);
     if (overview) {
         titleFont.setPixelSize(static_cast<int>(layout::headerHeight * 0.7));
+        // Smaller rather than cut short: the node is as wide as the title at the normal size.
+        const double needed = QFontMetricsF(titleFont).horizontalAdvance(title_);
+        if (needed > titleRect.width()) {
+            titleFont.setPixelSize(
+                std::max(1, static_cast<int>(titleFont.pixelSize() * titleRect.width() / needed)));
+        }
     }
     painter->setFont(titleFont);
     painter->setPen(Qt::white);
-    const QRectF titleRect(10, 0, layout::nodeWidth - 20, layout::headerHeight);
     painter->drawText(
         titleRect, Qt::AlignVCenter | Qt::AlignLeft,
         QFontMetricsF(titleFont).elidedText(title_, Qt::ElideRight, titleRect.width()));
@@ -135,7 +159,7 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
     portFont.setPointSizeF(baseFont.pointSizeF() * 0.9);
     painter->setFont(portFont);
     painter->setPen(QColor(0x30, 0x34, 0x3a));
-    const double half = layout::nodeWidth / 2 - 14;
+    const double half = width_ / 2 - 14;
     for (const PortItem* item : overview ? std::vector<PortItem*>{} : inputs_) {
         const double y = layout::portTop + item->index() * layout::portRow;
         painter->drawText(QRectF(12, y, half, layout::portRow), Qt::AlignVCenter | Qt::AlignLeft,
@@ -143,13 +167,12 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
     }
     for (const PortItem* item : overview ? std::vector<PortItem*>{} : outputs_) {
         const double y = layout::portTop + item->index() * layout::portRow;
-        painter->drawText(QRectF(layout::nodeWidth - 12 - half, y, half, layout::portRow),
+        painter->drawText(QRectF(width_ - 12 - half, y, half, layout::portRow),
                           Qt::AlignVCenter | Qt::AlignRight, item->name());
     }
 
     // The state badge: a dot and the state, a progress bar while running.
-    const QRectF badge(8, height() - layout::badgeHeight, layout::nodeWidth - 16,
-                       layout::badgeHeight - 6);
+    const QRectF badge(8, height() - layout::badgeHeight, width_ - 16, layout::badgeHeight - 6);
     const QColor color = stateColor(status_.state);
     painter->setPen(Qt::NoPen);
     painter->setBrush(color.lighter(185));
@@ -199,12 +222,16 @@ PortItem::PortItem(NodeItem* node, bool output, int index, const pipeline::PortS
       name_(QString::fromStdString(spec.name)) {
     setAcceptHoverEvents(true);
     setZValue(2);
-    setPos(output ? layout::nodeWidth : 0.0,
-           layout::portTop + index * layout::portRow + layout::portRow / 2);
+    placeOnNode();
     setToolTip(QStringLiteral("%1 %2 '%3'")
                    .arg(QString::fromStdString(pipeline::toString(type_)),
                         output ? QObject::tr("output") : QObject::tr("input"), name_));
     setCursor(Qt::CrossCursor);
+}
+
+void PortItem::placeOnNode() {
+    setPos(output_ ? node_->width() : 0.0,
+           layout::portTop + index_ * layout::portRow + layout::portRow / 2);
 }
 
 QRectF PortItem::boundingRect() const {

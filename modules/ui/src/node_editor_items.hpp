@@ -15,7 +15,9 @@ class NodeEditorScene;
 class PortItem;
 
 namespace layout {
+// The narrowest node; a node is wider when its title needs it (NodeItem::width()).
 constexpr double nodeWidth = 200.0;
+constexpr double titleMargin = 10.0;
 constexpr double headerHeight = 28.0;
 constexpr double portTop = headerHeight + 8.0;
 constexpr double portRow = 22.0;
@@ -32,6 +34,7 @@ class NodeItem : public QGraphicsItem {
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
     [[nodiscard]] PortItem* port(bool output, int index) const;
     [[nodiscard]] const std::vector<PortItem*>& inputs() const { return inputs_; }
+    [[nodiscard]] double width() const { return width_; }
     void setTitle(const QString& title);
     void setStatus(const pipeline::NodeStatus& status);
     [[nodiscard]] const pipeline::NodeStatus& status() const { return status_; }
@@ -44,6 +47,8 @@ class NodeItem : public QGraphicsItem {
 
   private:
     [[nodiscard]] double height() const;
+    // Wide enough for the whole title in the scene's bold font, at least layout::nodeWidth.
+    [[nodiscard]] double widthForTitle() const;
     void updateToolTip();
 
     NodeEditorScene& scene_;
@@ -51,6 +56,7 @@ class NodeItem : public QGraphicsItem {
     QString title_;
     QString description_;
     QColor accent_;
+    double width_ = layout::nodeWidth;
     std::vector<PortItem*> inputs_;
     std::vector<PortItem*> outputs_;
     pipeline::NodeStatus status_;
@@ -68,6 +74,8 @@ class PortItem : public QGraphicsItem {
     [[nodiscard]] pipeline::PortType portType() const { return type_; }
     [[nodiscard]] QString name() const { return name_; }
     void setHighlight(Highlight highlight);
+    // Beside the node's left edge (inputs) or right edge (outputs).
+    void placeOnNode();
 
     [[nodiscard]] QRectF boundingRect() const override;
     [[nodiscard]] QPainterPath shape() const override;

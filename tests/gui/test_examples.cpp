@@ -5,7 +5,6 @@
 // shoulders; slider events on the big ARKit face are coalesced.
 
 #include <QCheckBox>
-#include <QDirIterator>
 #include <QDockWidget>
 #include <QLayout>
 #include <QPushButton>
@@ -26,6 +25,7 @@
 #include "facemap/ui/main_window.hpp"
 #include "facemap/ui/node_editor_scene.hpp"
 #include "facemap/ui/pipeline_runner.hpp"
+#include "files_under.hpp"
 
 using fm::pipeline::NodeState;
 using fm::pipeline::PortType;
@@ -34,17 +34,7 @@ using fm::ui::MainWindow;
 
 namespace {
 
-// Every file under the folder, relative: what a run must leave as it was.
-QStringList filesUnder(const QString& folder) {
-    QStringList files;
-    QDirIterator it(folder, QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot,
-                    QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        files << QDir(folder).relativeFilePath(it.next());
-    }
-    files.sort();
-    return files;
-}
+using fm::test::filesUnder;
 
 double largestDifference(const fm::Positions& a, const fm::Positions& b) {
     return (a - b).cwiseAbs().maxCoeff();

@@ -9,30 +9,14 @@
 #include "facemap/io/wfm.hpp"
 #include "facemap/render/face_scene.hpp"
 #include "facemap/ui/face_viewport.hpp"
+#include "grid_mesh.hpp"
 
 namespace {
 
 constexpr fm::render::Colour kMeshColour{200, 100, 50};
 constexpr fm::render::Colour kBackground{10, 20, 30};
 
-// A flat (n+1) x (n+1) grid over [-1, 1]^2 in the z = 0 plane.
-fm::Mesh makeGrid(int n) {
-    fm::Mesh mesh;
-    mesh.vertices.resize((n + 1) * (n + 1), 3);
-    for (int j = 0; j <= n; ++j) {
-        for (int i = 0; i <= n; ++i) {
-            mesh.vertices.row(j * (n + 1) + i) << -1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, 0.0;
-        }
-    }
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            const int a = j * (n + 1) + i;
-            mesh.triangles.push_back({a, a + 1, a + n + 2});
-            mesh.triangles.push_back({a, a + n + 2, a + n + 1});
-        }
-    }
-    return mesh;
-}
+using fm::test::gridMesh;
 
 QColor qcolour(fm::render::Colour c) {
     return QColor(c[0], c[1], c[2]);
@@ -61,7 +45,7 @@ class TestFaceViewport : public QObject {
     // A shown viewport with the grid in one flat colour.
     void showGrid(fm::ui::FaceViewport& viewport, int n = 8) {
         viewport.resize(400, 300);
-        viewport.setMesh(makeGrid(n));
+        viewport.setMesh(gridMesh(n));
         fm::render::SurfaceStyle flat;
         flat.lit = false;
         viewport.scene().setSurfaceStyle(flat);
@@ -171,7 +155,7 @@ class TestFaceViewport : public QObject {
         const QPoint probe(qRound(viewport.vertexPosition(36).x() * ratio) + 2,
                            before.height() / 2);  // just right of x = -0.5 on the middle row
         QCOMPARE(before.pixelColor(probe), qcolour(kMeshColour));
-        fm::Positions narrow = makeGrid(8).vertices;
+        fm::Positions narrow = gridMesh(8).vertices;
         narrow.col(0) *= 0.25;  // squeeze to [-0.25, 0.25]: x = -0.5 is background now
         viewport.setPositions(narrow);
         const QImage after = viewport.grabFramebuffer();

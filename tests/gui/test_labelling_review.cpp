@@ -24,6 +24,7 @@
 #include "facemap/ui/main_window.hpp"
 #include "facemap/ui/node_editor_model.hpp"
 #include "facemap/ui/review_widget.hpp"
+#include "grid_mesh.hpp"
 
 namespace {
 
@@ -33,20 +34,7 @@ namespace fs = std::filesystem;
 std::shared_ptr<fm::FaceModel> gridFace(int n) {
     auto face = std::make_shared<fm::FaceModel>();
     face->name = "grid";
-    fm::Mesh& mesh = face->neutral;
-    mesh.vertices.resize((n + 1) * (n + 1), 3);
-    for (int j = 0; j <= n; ++j) {
-        for (int i = 0; i <= n; ++i) {
-            mesh.vertices.row(j * (n + 1) + i) << -1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, 0.0;
-        }
-    }
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            const int a = j * (n + 1) + i;
-            mesh.triangles.push_back({a, a + 1, a + n + 2});
-            mesh.triangles.push_back({a, a + n + 2, a + n + 1});
-        }
-    }
+    face->neutral = fm::test::gridMesh(n);
     return face;
 }
 

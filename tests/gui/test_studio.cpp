@@ -3,7 +3,6 @@
 // main window and exits 0; a failing run or a bad project exits 1. Both shipped examples run
 // to the end this way, and their output goes under the user's data folder, not the resources.
 
-#include <QDirIterator>
 #include <QImage>
 #include <QProcess>
 #include <QSet>
@@ -11,6 +10,7 @@
 #include <QtTest>
 
 #include "facemap/io/json_document.hpp"
+#include "files_under.hpp"
 
 namespace {
 
@@ -53,16 +53,7 @@ int runStudio(const QStringList& arguments, QString* errors = nullptr,
     return studio.exitStatus() == QProcess::NormalExit ? studio.exitCode() : -2;
 }
 
-QStringList filesUnder(const QString& folder) {
-    QStringList files;
-    QDirIterator it(folder, QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot,
-                    QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        files << QDir(folder).relativeFilePath(it.next());
-    }
-    files.sort();
-    return files;
-}
+using fm::test::filesUnder;
 
 // Pixels exactly of the failed badge's red.
 int failedRed(const QImage& image) {

@@ -1,15 +1,14 @@
 #pragma once
-// Small node kinds for the studio's GUI tests: numbers carried on Face ports, a kind of
-// another port type (for refused connections), a failing kind, a slow kind that reports
-// progress (for pause, resume and stop), and one setting of every type.
+// Small node kinds for the studio's GUI tests: a number source with one setting of every type,
+// the shared toy kinds (tests/support/toy_node_kinds.hpp: add, a sink of another port type,
+// fail, slow) and a PSO-like kind that publishes training progress.
 
-#include <atomic>
 #include <chrono>
-#include <stdexcept>
 #include <thread>
 
 #include "facemap/core/progress.hpp"
 #include "facemap/pipeline/graph.hpp"
+#include "toy_node_kinds.hpp"
 
 namespace toy {
 
@@ -48,57 +47,10 @@ inline NodeRegistry makeRegistry() {
     };
     registry.add(number);
 
-    NodeKind add;
-    add.id = "add";
-    add.title = "Add";
-    add.category = "Arithmetic";
-    add.inputs = {{"a", PortType::Face}, {"b", PortType::Face}};
-    add.optionalInputs = {false, true};
-    add.outputs = {{"sum", PortType::Face}};
-    add.compute = [](const NodeContext& context) {
-        double sum = context.inputs[0]->as<double>();
-        if (context.inputs[1]) {
-            sum += context.inputs[1]->as<double>();
-        }
-        return std::vector<PortValue>{PortValue::make(PortType::Face, sum)};
-    };
-    registry.add(add);
-
-    NodeKind regions;
-    regions.id = "regions";
-    regions.title = "Regions";
-    regions.category = "Sinks";
-    regions.inputs = {{"labels", PortType::Regions}};
-    regions.compute = [](const NodeContext&) { return std::vector<PortValue>{}; };
-    registry.add(regions);
-
-    NodeKind fail;
-    fail.id = "fail";
-    fail.title = "Fail";
-    fail.category = "Arithmetic";
-    fail.inputs = {{"in", PortType::Face}};
-    fail.outputs = {{"out", PortType::Face}};
-    fail.compute = [](const NodeContext&) -> std::vector<PortValue> {
-        throw std::runtime_error("the node broke on purpose");
-    };
-    registry.add(fail);
-
-    NodeKind slow;
-    slow.id = "slow";
-    slow.title = "Slow";
-    slow.category = "Arithmetic";
-    slow.inputs = {{"in", PortType::Face}};
-    slow.outputs = {{"out", PortType::Face}};
-    slow.compute = [](const NodeContext& context) -> std::vector<PortValue> {
-        for (int i = 0; i < 4000; ++i) {
-            if (!context.progress(i / 4000.0, "working")) {
-                throw fm::Cancelled{};
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        }
-        return {*context.inputs[0]};
-    };
-    registry.add(slow);
+    registry.add(fm::test::toy::addKind("Arithmetic"));
+    registry.add(fm::test::toy::regionsKind("Sinks"));
+    registry.add(fm::test::toy::failKind("Arithmetic"));
+    registry.add(fm::test::toy::slowKind(4000, "Arithmetic"));
 
     // Publishes a PSO-like run per region: each swarm's best and their median per iteration.
     NodeKind train;

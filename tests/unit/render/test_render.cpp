@@ -11,37 +11,13 @@
 #include "facemap/render/image.hpp"
 #include "facemap/render/offscreen.hpp"
 #include "facemap/render/orientation.hpp"
+#include "grid_mesh.hpp"
 
 namespace {
 
 using fm::render::Colour;
 
-// A flat (n+1) x (n+1) grid over [-1, 1]^2 in the z = 0 plane, two triangles per cell.
-// With `mixWinding` every other triangle is wound the other way, as in CANDIDE-3.
-fm::Mesh makeGrid(int n, bool mixWinding = false) {
-    fm::Mesh mesh;
-    mesh.vertices.resize((n + 1) * (n + 1), 3);
-    for (int j = 0; j <= n; ++j) {
-        for (int i = 0; i <= n; ++i) {
-            mesh.vertices.row(j * (n + 1) + i) << -1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, 0.0;
-        }
-    }
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            const int a = j * (n + 1) + i;
-            const int b = a + 1;
-            const int c = a + n + 1;
-            const int d = c + 1;
-            mesh.triangles.push_back({a, b, d});
-            if (mixWinding && (i + j) % 2 == 0) {
-                mesh.triangles.push_back({a, c, d});
-            } else {
-                mesh.triangles.push_back({a, d, c});
-            }
-        }
-    }
-    return mesh;
-}
+using fm::test::gridMesh;
 
 // Interior edges whose two triangles walk them in the same direction.
 int inconsistentEdges(const std::vector<fm::Triangle>& triangles) {
@@ -80,7 +56,7 @@ constexpr Colour kMeshColour{200, 100, 50};
 constexpr Colour kBackground{10, 20, 30};
 
 TEST(Orientation, LeavesAConsistentMeshAlone) {
-    const fm::Mesh grid = makeGrid(4);
+    const fm::Mesh grid = gridMesh(4);
     const fm::render::OrientedTriangles oriented =
         fm::render::orientTriangles(grid.vertices, grid.triangles);
     EXPECT_EQ(oriented.flipped, 0);
@@ -90,7 +66,7 @@ TEST(Orientation, LeavesAConsistentMeshAlone) {
 }
 
 TEST(Orientation, FlipsTheMinorityOfMixedWindings) {
-    const fm::Mesh grid = makeGrid(4, true);  // 8 of 32 triangles wound the other way
+    const fm::Mesh grid = gridMesh(4, true);  // 8 of 32 triangles wound the other way
     const fm::render::OrientedTriangles oriented =
         fm::render::orientTriangles(grid.vertices, grid.triangles);
     EXPECT_EQ(oriented.flipped, 8);
@@ -148,7 +124,7 @@ TEST(Orientation, TurnsEachPatchOutwards) {
 }
 
 TEST(Orientation, UnusedVerticesGetAFrontFacingNormal) {
-    fm::Mesh grid = makeGrid(1);
+    fm::Mesh grid = gridMesh(1);
     grid.vertices.conservativeResize(5, 3);
     grid.vertices.row(4) << 3.0, 3.0, 3.0;
     const fm::Positions normals = fm::render::vertexNormals(grid.vertices, grid.triangles);
@@ -186,7 +162,7 @@ TEST(Colours, ScalarMapClampsAndHandlesADegenerateRange) {
 
 TEST(FaceScene, RefusesMismatchedSizes) {
     fm::render::FaceScene scene;
-    const fm::Mesh grid = makeGrid(2);
+    const fm::Mesh grid = gridMesh(2);
     scene.setMesh(grid);
     EXPECT_EQ(scene.vertexCount(), 9);
     EXPECT_THROW(scene.setPositions(fm::Positions::Zero(4, 3)), fm::Error);
@@ -215,7 +191,7 @@ fm::render::OffscreenRenderer* Offscreen::renderer = nullptr;
 
 TEST_F(Offscreen, FrontViewShowsTheMeshColourInTheMiddleAndBackgroundInTheCorners) {
     fm::render::FaceScene scene;
-    const fm::Mesh grid = makeGrid(8);
+    const fm::Mesh grid = gridMesh(8);
     scene.setMesh(grid);
     scene.setVertexColours(std::vector<Colour>(grid.vertices.rows(), kMeshColour));
     scene.setSurfaceStyle(unlit());
@@ -240,7 +216,7 @@ TEST_F(Offscreen, FrontViewShowsTheMeshColourInTheMiddleAndBackgroundInTheCorner
 TEST_F(Offscreen, RegionColoursLandOnTheirSideOfTheFace) {
     fm::render::FaceScene scene;
     const int n = 8;
-    const fm::Mesh grid = makeGrid(n);
+    const fm::Mesh grid = gridMesh(n);
     scene.setMesh(grid);
     fm::RegionSet regions;
     regions.vertexCount = grid.vertexCount();
@@ -269,7 +245,7 @@ TEST_F(Offscreen, RegionColoursLandOnTheirSideOfTheFace) {
 
 TEST_F(Offscreen, MixedWindingIsLitEvenly) {
     fm::render::FaceScene scene;
-    const fm::Mesh grid = makeGrid(8, true);
+    const fm::Mesh grid = gridMesh(8, true);
     scene.setMesh(grid);
     scene.setVertexColours(std::vector<Colour>(grid.vertices.rows(), kMeshColour));
     scene.setBackground(kBackground);
@@ -285,7 +261,7 @@ TEST_F(Offscreen, MixedWindingIsLitEvenly) {
 
 TEST_F(Offscreen, PositionsUpdateMovesTheSurface) {
     fm::render::FaceScene scene;
-    const fm::Mesh grid = makeGrid(4);
+    const fm::Mesh grid = gridMesh(4);
     scene.setMesh(grid);
     scene.setVertexColours(std::vector<Colour>(grid.vertices.rows(), kMeshColour));
     scene.setSurfaceStyle(unlit());
@@ -306,7 +282,7 @@ TEST_F(Offscreen, GridPutsEachSceneInItsCellWithACaption) {
     fm::render::FaceScene first;
     fm::render::FaceScene second;
     fm::render::FaceScene third;
-    const fm::Mesh grid = makeGrid(4);
+    const fm::Mesh grid = gridMesh(4);
     const Colour colours[3] = {{220, 40, 40}, {40, 220, 40}, {40, 40, 220}};
     fm::render::FaceScene* scenes[3] = {&first, &second, &third};
     for (int i = 0; i < 3; ++i) {
@@ -351,7 +327,7 @@ int rowsWith(const fm::render::Image& image, int x, Colour colour) {
 TEST_F(Offscreen, GridFramesEachSceneAloneOrAllAlike) {
     fm::render::FaceScene large;
     fm::render::FaceScene small;
-    const fm::Mesh grid = makeGrid(2);
+    const fm::Mesh grid = gridMesh(2);
     fm::Positions half = grid.vertices * 0.5;
     large.setMesh(grid);
     small.setMesh(half, grid.triangles);
@@ -369,7 +345,7 @@ TEST_F(Offscreen, GridFramesEachSceneAloneOrAllAlike) {
 
 TEST_F(Offscreen, RefusesBadSizes) {
     fm::render::FaceScene scene;
-    scene.setMesh(makeGrid(1));
+    scene.setMesh(gridMesh(1));
     EXPECT_THROW((void)renderer->renderFront(scene, 0, 10), fm::Error);
     EXPECT_THROW((void)renderer->renderGrid({}, 1, 10, 10), fm::Error);
 }

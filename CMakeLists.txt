@@ -11,7 +11,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Rebuilds after a branch switch or in a second build folder reuse earlier compiles.
 find_program(FACEMAP_CCACHE ccache)
 if(FACEMAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${FACEMAP_CCACHE})
+  if(FACEMAP_PCH)  # ccache caches compilations that use a precompiled header only when told to
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+        ${FACEMAP_CCACHE})
+  else()
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${FACEMAP_CCACHE})
+  endif()
 endif()
 
 # Build-tree layout mirrors the installed one, so the executables find plugins and
@@ -36,6 +42,7 @@ option(FACEMAP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 include(cmake/FaceMapWarnings.cmake)
 include(cmake/FaceMapDependencies.cmake)
+include(cmake/FaceMapPch.cmake)
 
 if(FACEMAP_BUILD_TESTS)
   enable_testing()

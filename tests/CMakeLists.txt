@@ -8,6 +8,9 @@ function(facemap_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main facemap_warnings)
+  # Compiled as the shared precompiled header was (cmake/FaceMapPch.cmake).
+  target_compile_options(${name} PRIVATE $<$<BOOL:${FACEMAP_PCH}>:-fPIC>)
+  facemap_use_pch(${name} test)
   target_compile_definitions(${name} PRIVATE
     FACEMAP_TEST_DATA="${FACEMAP_TEST_DATA}" FACEMAP_RESOURCES="${FACEMAP_RESOURCES}"
     FACEMAP_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -2,6 +2,7 @@ add_executable(facemap main.cpp cli_context.cpp
   cmd_info.cpp cmd_extract.cpp cmd_plugins.cpp)
 target_compile_definitions(facemap PRIVATE FACEMAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(facemap PRIVATE FaceMap::plugin FaceMap::io CLI11::CLI11 facemap_warnings)
+facemap_use_pch(facemap engine)  # -fPIC as the libraries are: Qt asks it of its users
 # The mapping engine: facemap cluster, facemap map.
 target_sources(facemap PRIVATE cmd_cluster.cpp cmd_map.cpp)
 target_link_libraries(facemap PRIVATE FaceMap::fec_io)

@@ -12,6 +12,7 @@ add_library(FaceMap::plugin ALIAS facemap_plugin)
 function(facemap_plugin name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_library(${name} MODULE ${ARG_SOURCES})
+  facemap_use_pch(${name} engine)
   target_link_libraries(${name} PRIVATE FaceMap::plugin ${ARG_LIBRARIES} facemap_warnings)
   set_target_properties(${name} PROPERTIES AUTOMOC ON
     LIBRARY_OUTPUT_DIRECTORY ${FACEMAP_PLUGIN_OUTPUT_DIR} PREFIX ""

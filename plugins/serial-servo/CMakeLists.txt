@@ -5,7 +5,12 @@ if(NOT TARGET Qt6::SerialPort)
   message(STATUS "serial-servo plugin skipped: Qt6 SerialPort not found")
   return()
 endif()
+# The driver is compiled once, for the plugin and the tests (tests/unit/robot).
+add_library(serial_servo_driver OBJECT maestro_driver.hpp maestro_driver.cpp)
+target_include_directories(serial_servo_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(serial_servo_driver PUBLIC FaceMap::robot Qt6::SerialPort
+                      PRIVATE facemap_warnings)
+facemap_use_pch(serial_servo_driver engine)
 facemap_plugin(serial_servo
-  SOURCES maestro_driver.hpp maestro_driver.cpp serial_servo_plugin.hpp serial_servo_plugin.cpp
-          info.json
-  LIBRARIES FaceMap::robot Qt6::SerialPort)
+  SOURCES serial_servo_plugin.hpp serial_servo_plugin.cpp info.json
+  LIBRARIES serial_servo_driver)

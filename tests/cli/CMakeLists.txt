@@ -30,6 +30,7 @@ facemap_cli_test(run_example_candide3_to_waters EXIT 0 OUTPUT "pipeline finished
 facemap_cli_test(run_example_candide3_to_arkit52 EXIT 0 OUTPUT "pipeline finished: 11 nodes, 0 failed"
   ARGS run ${FACEMAP_RESOURCES}/pipelines/candide3-to-arkit52.fmproj -q
        -o ${CMAKE_CURRENT_BINARY_DIR}/run-example-arkit)
+set_tests_properties(cli.run_example_candide3_to_arkit52 PROPERTIES COST 30)  # long: start early
 facemap_cli_test(run_unknown_node_kind EXIT 1 OUTPUT "unknown-kind.fmproj (field /nodes/0/kind)"
   ARGS run ${FACEMAP_TEST_DATA}/pipelines/unknown-kind.fmproj)
 

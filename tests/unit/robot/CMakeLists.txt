@@ -3,9 +3,7 @@
 set(sim_robot_dir ${CMAKE_SOURCE_DIR}/plugins/sim-robot)
 facemap_test(test_robot
   SOURCES test_safe_robot.cpp test_recording.cpp test_maestro_protocol.cpp
-          ${sim_robot_dir}/sim_robot.cpp
-  LIBRARIES FaceMap::robot FaceMap::fec FaceMap::io nlohmann_json::nlohmann_json)
-target_include_directories(test_robot PRIVATE ${sim_robot_dir})
+  LIBRARIES sim_robot_driver FaceMap::robot FaceMap::fec FaceMap::io nlohmann_json::nlohmann_json)
 
 facemap_test(test_robot_plugins SOURCES test_robot_plugins.cpp
   LIBRARIES FaceMap::plugin FaceMap::io)
@@ -16,9 +14,7 @@ if(TARGET serial_servo)
   find_package(Qt6 REQUIRED COMPONENTS SerialPort)
   facemap_test(test_serial_servo
     SOURCES test_serial_servo.cpp maestro_simulator.cpp
-            ${CMAKE_SOURCE_DIR}/plugins/serial-servo/maestro_driver.cpp
-    LIBRARIES FaceMap::robot Qt6::SerialPort nlohmann_json::nlohmann_json)
-  target_include_directories(test_serial_servo PRIVATE ${CMAKE_SOURCE_DIR}/plugins/serial-servo)
+    LIBRARIES serial_servo_driver FaceMap::robot Qt6::SerialPort nlohmann_json::nlohmann_json)
 endif()
 
 # Command-line tests of robot faces (same runner as tests/cli).
@@ -47,7 +43,9 @@ add_test(NAME install.example_face_out_of_tree
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/out-of-tree
           "-DHOST_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DHOST_LINKER_FLAGS=${CMAKE_SHARED_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.cmake)
-set_tests_properties(install.example_face_out_of_tree PROPERTIES LABELS "install" TIMEOUT 900)
+# The longest test starts first (COST); packaging, not memory safety: release stage only (slow).
+set_tests_properties(install.example_face_out_of_tree PROPERTIES LABELS "install;slow" TIMEOUT 900
+                     COST 100)
 
 # Playback of the run's lookup table on a robot with a tighter jaw than it was recorded with,
 # and recording on its own.

@@ -124,8 +124,7 @@ TEST(CliMap, ParametersFromAFileChangeTheMapping) {
 TEST(CliMap, TakesExpressionSetsAndRegionLabelsFromFiles) {
     const auto set = scratch("candide3-jaw-drop.json");
     ASSERT_EQ(facemap("extract candide3 -o " + set.string() + " --params 'AUV11*'").exit, 0);
-    const std::string labels =
-        std::string(FACEMAP_RESOURCES) + "/faces/candide3/candide3.regions.json";
+    const std::string labels = FACEMAP_RESOURCES "/faces/candide3/candide3.regions.json";
     const CommandResult run = facemap("map - waters --region jaw --source-set " + set.string() +
                                       " --source-regions " + labels);
     ASSERT_EQ(run.exit, 0) << run.output;

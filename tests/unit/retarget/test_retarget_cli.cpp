@@ -38,7 +38,7 @@ const std::string& table() {
 }
 
 TEST(CliRetarget, RetargetsTheExampleClipToCsvAndGltf) {
-    const std::string clip = std::string(FACEMAP_RESOURCES) + "/clips/candide3-talk.csv";
+    const std::string clip = FACEMAP_RESOURCES "/clips/candide3-talk.csv";
     const auto csv = scratch("talk.csv");
     const auto gltf = scratch("talk.gltf");
     const auto report = scratch("report.json");
@@ -59,7 +59,7 @@ TEST(CliRetarget, RetargetsTheExampleClipToCsvAndGltf) {
 TEST(CliRetarget, ReadsAGltfSourceClip) {
     // The example clip written as glTF on CANDIDE-3 (one morph target per unit) retargets to
     // the same target values as the CSV it came from, within float precision.
-    const std::string clip = std::string(FACEMAP_RESOURCES) + "/clips/candide3-talk.csv";
+    const std::string clip = FACEMAP_RESOURCES "/clips/candide3-talk.csv";
     fm::PluginManager manager;
     manager.loadDefaults();
     const fm::LoadedFace candide = manager.loadFace("candide3");

@@ -23,8 +23,8 @@ std::string readText(const fs::path& path) {
 }
 
 int facemap(const std::string& arguments, const fs::path& log) {
-    const std::string command = std::string(FACEMAP_BINARY_DIR) + "/bin/facemap " + arguments +
-                                " > " + log.string() + " 2>&1";
+    const std::string command =
+        FACEMAP_BINARY_DIR "/bin/facemap " + arguments + " > " + log.string() + " 2>&1";
     return WEXITSTATUS(std::system(command.c_str()));
 }
 

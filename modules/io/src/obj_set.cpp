@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "facemap/core/error.hpp"
+#include "facemap/core/text.hpp"
 #include "facemap/io/files.hpp"
 #include "openmesh_obj.hpp"
 
@@ -21,24 +22,6 @@ struct ObjScan {
     std::vector<std::vector<int>> polygons;  // 0-based vertex ids, file corner order
     std::vector<int> polygonLines;
 };
-
-std::vector<std::string_view> splitWords(std::string_view line) {
-    std::vector<std::string_view> words;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) {
-            ++i;
-        }
-        const std::size_t start = i;
-        while (i < line.size() && line[i] != ' ' && line[i] != '\t') {
-            ++i;
-        }
-        if (i > start) {
-            words.push_back(line.substr(start, i - start));
-        }
-    }
-    return words;
-}
 
 class ObjScanner {
   public:
@@ -117,7 +100,7 @@ class ObjScanner {
         if (const auto hash = line.find('#'); hash != std::string_view::npos) {
             line = line.substr(0, hash);
         }
-        const std::vector<std::string_view> words = splitWords(line);
+        const std::vector<std::string_view> words = splitFields(line);
         if (words.empty()) {
             return;
         }

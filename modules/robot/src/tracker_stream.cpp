@@ -5,26 +5,10 @@
 #include <iomanip>
 #include <sstream>
 
+#include "facemap/core/text.hpp"
+
 namespace fm::robot {
 namespace {
-
-std::vector<std::string_view> fieldsOf(std::string_view line) {
-    std::vector<std::string_view> fields;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) {
-            ++i;
-        }
-        const std::size_t start = i;
-        while (i < line.size() && line[i] != ' ' && line[i] != '\t') {
-            ++i;
-        }
-        if (i > start) {
-            fields.push_back(line.substr(start, i - start));
-        }
-    }
-    return fields;
-}
 
 std::optional<double> numberOf(std::string_view text) {
     double value = 0.0;
@@ -63,7 +47,7 @@ std::optional<MarkerFrame> MarkerStreamParser::parseLine(std::string_view line) 
     if (!line.empty() && line.back() == '\r') {
         line.remove_suffix(1);
     }
-    const std::vector<std::string_view> fields = fieldsOf(line);
+    const std::vector<std::string_view> fields = splitFields(line);
     if (fields.empty() || fields[0].front() == '#') {
         return std::nullopt;
     }

@@ -8,27 +8,14 @@
 #include "facemap/robot/safe_robot.hpp"
 #include "maestro_driver.hpp"
 #include "maestro_simulator.hpp"
+#include "servo_test_config.hpp"
 
 namespace {
 
 using fm::robot::MaestroDriver;
 
 nlohmann::json configFor(const std::string& port) {
-    return {{"port", port},
-            {"timeout_ms", 1000},  // generous: the machine may be busy
-            {"channels",
-             {{{"channel", 0},
-               {"name", "jaw_open"},
-               {"min_us", 1200},
-               {"max_us", 1800},
-               {"neutral_us", 1500},
-               {"max_speed_us_per_s", 2000}},
-              {{"channel", 3},
-               {"name", "lip_corner_left"},
-               {"min_us", 1000},
-               {"max_us", 2000},
-               {"neutral_us", 1500},
-               {"max_speed_us_per_s", 4000}}}}};
+    return twoServoConfig(port);
 }
 
 TEST(SerialServo, ConnectSetsDeviceSpeedLimitsAndReadsPositions) {

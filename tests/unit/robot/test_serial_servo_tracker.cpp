@@ -25,6 +25,7 @@
 #include "maestro_driver.hpp"
 #include "maestro_simulator.hpp"
 #include "marker_stream_server.hpp"
+#include "servo_test_config.hpp"
 
 namespace {
 
@@ -78,22 +79,9 @@ class ServoFace {
 };
 
 nlohmann::json configFor(const std::string& port, const std::string& tracker) {
-    return {{"port", port},
-            {"timeout_ms", 1000},
-            {"tracker", {{"address", tracker}, {"timeout_ms", 1000}}},
-            {"channels",
-             {{{"channel", 0},
-               {"name", "jaw_open"},
-               {"min_us", 1200},
-               {"max_us", 1800},
-               {"neutral_us", 1500},
-               {"max_speed_us_per_s", 2000}},
-              {{"channel", 3},
-               {"name", "lip_corner_left"},
-               {"min_us", 1000},
-               {"max_us", 2000},
-               {"neutral_us", 1500},
-               {"max_speed_us_per_s", 4000}}}}};
+    nlohmann::json config = twoServoConfig(port);
+    config["tracker"] = {{"address", tracker}, {"timeout_ms", 1000}};
+    return config;
 }
 
 void expectMatchesGeometry(const fm::ExpressionSet& set, double tolerance) {

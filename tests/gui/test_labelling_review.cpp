@@ -25,6 +25,7 @@
 #include "facemap/ui/node_editor_model.hpp"
 #include "facemap/ui/review_widget.hpp"
 #include "grid_mesh.hpp"
+#include "shared_plugins.hpp"
 
 namespace {
 
@@ -45,15 +46,6 @@ fm::RegionSet oneRegion(const std::string& name) {
     region.colour = {230, 60, 60};
     set.regions.push_back(region);
     return set;
-}
-
-std::shared_ptr<fm::PluginManager> plugins() {
-    static const std::shared_ptr<fm::PluginManager> manager = [] {
-        auto loaded = std::make_shared<fm::PluginManager>();
-        loaded->loadDefaults();
-        return loaded;
-    }();
-    return manager;
 }
 
 QPoint at(const fm::ui::LabellingWidget& widget, int vertex) {
@@ -208,7 +200,7 @@ class TestLabellingReview : public QObject {
     }
 
     void pickingFollowsADeformedFace() {
-        const fm::LoadedFace loaded = plugins()->loadFace("candide3");
+        const fm::LoadedFace loaded = fm::test::sharedPlugins()->loadFace("candide3");
         std::shared_ptr<fm::FaceModel> face(loaded.model.get(), [](fm::FaceModel*) {});
         fm::ui::LabellingWidget widget;
         widget.resize(900, 700);
@@ -244,7 +236,8 @@ class TestLabellingReview : public QObject {
     }
 
     void theReviewGridHoldsTheExamplePairsAndAnOverrideSurvivesSaveAndReload() {
-        const fm::pipeline::NodeRegistry registry = fm::pipeline::standardNodeRegistry(plugins());
+        const fm::pipeline::NodeRegistry registry =
+            fm::pipeline::standardNodeRegistry(fm::test::sharedPlugins());
         fm::pipeline::Graph graph(registry);
         fm::pipeline::loadProject(
             fs::path(FACEMAP_RESOURCES) / "pipelines/candide3-to-waters.fmproj", graph);
@@ -329,7 +322,8 @@ class TestLabellingReview : public QObject {
     // The studio: after a run the Review dock shows the example; a table edit becomes the
     // Review node's override, re-runs it, and the next full run's Export writes it.
     void theStudioReviewsTheRunAndExportsTheOverride() {
-        const fm::pipeline::NodeRegistry registry = fm::pipeline::standardNodeRegistry(plugins());
+        const fm::pipeline::NodeRegistry registry =
+            fm::pipeline::standardNodeRegistry(fm::test::sharedPlugins());
         fm::ui::MainWindow window(registry);
         window.setInteractive(false);
         window.resize(1500, 950);

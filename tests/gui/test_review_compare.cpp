@@ -24,19 +24,11 @@
 #include "facemap/ui/pipeline_runner.hpp"
 #include "facemap/ui/review_docks.hpp"
 #include "facemap/ui/review_widget.hpp"
+#include "shared_plugins.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::shared_ptr<fm::PluginManager> plugins() {
-    static const std::shared_ptr<fm::PluginManager> manager = [] {
-        auto loaded = std::make_shared<fm::PluginManager>();
-        loaded->loadDefaults();
-        return loaded;
-    }();
-    return manager;
-}
 
 // Source label -> target label ("" failed) of one region's forward pairs.
 std::map<std::string, std::string> targets(const fm::fec::MappingTable& table,
@@ -66,7 +58,8 @@ class TestReviewCompare : public QObject {
 
   private slots:
     void twoTrainingRunsSideBySide() {
-        const fm::pipeline::NodeRegistry registry = fm::pipeline::standardNodeRegistry(plugins());
+        const fm::pipeline::NodeRegistry registry =
+            fm::pipeline::standardNodeRegistry(fm::test::sharedPlugins());
         fm::pipeline::Graph graph(registry);
         fm::pipeline::loadProject(fs::path(FACEMAP_TEST_DATA) / "pipelines/small-report.fmproj",
                                   graph);
@@ -145,7 +138,8 @@ class TestReviewCompare : public QObject {
 
     // Review > Label Source Face on a fresh project: only the Load face node runs.
     void labellingNeedsOnlyTheLoadedFace() {
-        const fm::pipeline::NodeRegistry registry = fm::pipeline::standardNodeRegistry(plugins());
+        const fm::pipeline::NodeRegistry registry =
+            fm::pipeline::standardNodeRegistry(fm::test::sharedPlugins());
         fm::ui::MainWindow window(registry);
         window.setInteractive(false);
         window.resize(1280, 800);

@@ -9,21 +9,13 @@
 #include "facemap/pipeline/evaluator.hpp"
 #include "facemap/pipeline/node_kinds.hpp"
 #include "facemap/plugin/plugin_manager.hpp"
+#include "shared_plugins.hpp"
 
 namespace fm::pipeline {
 namespace {
 
-std::shared_ptr<PluginManager> plugins() {
-    static const std::shared_ptr<PluginManager> manager = [] {
-        auto loaded = std::make_shared<PluginManager>();
-        loaded->loadDefaults();
-        return loaded;
-    }();
-    return manager;
-}
-
 struct FaceToExpressions {
-    NodeRegistry registry = standardNodeRegistry(plugins());
+    NodeRegistry registry = standardNodeRegistry(fm::test::sharedPlugins());
     Graph graph{registry};
     NodeId face = graph.addNode(loadFaceKindId);
     NodeId extract = graph.addNode("extract");
@@ -37,7 +29,7 @@ TEST(StandardNodeKinds, LoadFaceAndExtractGiveWhatTheEngineGivesDirectly) {
     Evaluator evaluator(pipeline.graph);
     ASSERT_TRUE(evaluator.run()) << evaluator.status(pipeline.extract).message;
 
-    const LoadedFace direct = plugins()->loadFace("candide3");
+    const LoadedFace direct = fm::test::sharedPlugins()->loadFace("candide3");
     const auto faceValue = evaluator.output(pipeline.face, 0);
     ASSERT_TRUE(faceValue.has_value());
     const FaceModel& model = faceModelOf(*faceValue);
@@ -64,7 +56,7 @@ TEST(StandardNodeKinds, LoadFaceAndExtractGiveWhatTheEngineGivesDirectly) {
 
 TEST(StandardNodeKinds, ParameterSelectorsNarrowTheExtraction) {
     FaceToExpressions pipeline;
-    const LoadedFace direct = plugins()->loadFace("candide3");
+    const LoadedFace direct = fm::test::sharedPlugins()->loadFace("candide3");
     const std::vector<int> expressive = selectParameters(*direct.model, {});
     ASSERT_FALSE(expressive.empty());
     const std::string name = direct.model->parameters[static_cast<std::size_t>(expressive[0])].name;

@@ -14,6 +14,7 @@
 #include "facemap/review/html_report.hpp"
 #include "facemap/review/region_editing.hpp"
 #include "facemap/review/review_data.hpp"
+#include "shared_plugins.hpp"
 
 namespace fm::review {
 namespace {
@@ -139,17 +140,8 @@ TEST(Html, EscapesText) {
 // ---------------------------------------------------------------------------------------
 // The shipped example, run to its Review node.
 
-std::shared_ptr<PluginManager> plugins() {
-    static const std::shared_ptr<PluginManager> manager = [] {
-        auto loaded = std::make_shared<PluginManager>();
-        loaded->loadDefaults();
-        return loaded;
-    }();
-    return manager;
-}
-
 struct Example {
-    pipeline::NodeRegistry registry = pipeline::standardNodeRegistry(plugins());
+    pipeline::NodeRegistry registry = pipeline::standardNodeRegistry(fm::test::sharedPlugins());
     pipeline::Graph graph{registry};
     pipeline::Evaluator evaluator{graph};
     pipeline::NodeId review = 0;
